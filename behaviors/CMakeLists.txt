@@ -1,0 +1,6 @@
+add_library(prehend_behaviors
+  src/outcome.cpp
+)
+add_library(prehend::behaviors ALIAS prehend_behaviors)
+target_include_directories(prehend_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(prehend_behaviors PUBLIC prehend::motor)

@@ -1,0 +1,11 @@
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_executable(prehend
+  main.cpp
+  body_command.cpp
+  ik_command.cpp
+  cli_support.cpp
+)
+target_link_libraries(prehend PRIVATE prehend::plans nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(prehend PRIVATE PREHEND_VERSION="${PROJECT_VERSION}")

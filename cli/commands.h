@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of the `prehend` program. Each registers its options on the
+// app and returns the action to run when it is chosen; the action returns the
+// process exit code (0 ok, 1 ran but failed, 2 bad input).
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace prehend::cli {
+
+using Action = std::function<int()>;
+
+Action add_body_command(CLI::App& app);
+Action add_ik_command(CLI::App& app);
+
+}  // namespace prehend::cli

@@ -1,0 +1,37 @@
+// prehend: the command-line program. Subcommands live in *_command.cpp; this
+// file only wires them and maps errors to exit codes (2 for bad input).
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "prehend/engine/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Prehend: virtual humans that reach for and grasp objects, driven by XML plans.", "prehend"};
+  app.set_version_flag("--version", std::string("prehend ") + PREHEND_VERSION);
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 success, 1 the run failed, 2 bad input.");
+
+  const prehend::cli::Action body = prehend::cli::add_body_command(app);
+  const prehend::cli::Action ik = prehend::cli::add_ik_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (app.got_subcommand("body")) return body();
+    if (app.got_subcommand("ik")) return ik();
+  } catch (const prehend::InputError& e) {
+    std::cerr << "prehend: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "prehend: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}

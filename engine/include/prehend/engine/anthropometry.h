@@ -1,0 +1,49 @@
+#pragma once
+// Virtual humans of any size from a few measurements (stature, hand length,
+// hand breadth). Segment lengths are fractions of stature and of hand length
+// from published tables (assets/body/anthropometry.csv names each source);
+// joint limits come from assets/body/range_of_motion.csv.
+//
+// The rest pose is H-Anim's: standing, facing +Z, +X to the body's left, +Y
+// up, arms hanging with the palms towards the thighs. Every joint frame is
+// parallel to the body frame at rest, so a joint's offset is the vector from
+// its parent's centre to its own.
+
+#include <string>
+#include <vector>
+
+#include "prehend/engine/body.h"
+#include "prehend/engine/body_parameters.h"
+#include "prehend/engine/measurements.h"
+
+namespace prehend {
+
+/// Accepted measurement ranges (m); anything outside is refused.
+struct MeasurementRange {
+  double min;
+  double max;
+};
+inline constexpr MeasurementRange kStatureRange{1.20, 2.30};
+inline constexpr MeasurementRange kHandLengthRange{0.12, 0.26};
+inline constexpr MeasurementRange kHandBreadthRange{0.05, 0.13};
+/// Hand breadth over hand length; real hands lie near 0.45.
+inline constexpr MeasurementRange kHandAspectRange{0.30, 0.65};
+
+/// Fill the derived measurements (zero hand sizes come from the stature, or a
+/// zero breadth from the given length) and check every value against the
+/// ranges above. Throws InputError saying which value is wrong and why.
+Measurements resolve_measurements(const Measurements& requested,
+                                  const BodyParameters& parameters = default_body_parameters());
+
+/// The editable description of a virtual human with these measurements.
+BodyDef make_body_def(const Measurements& requested,
+                      const BodyParameters& parameters = default_body_parameters());
+
+/// make_body_def + Body::build.
+Body make_body(const Measurements& requested = {},
+               const BodyParameters& parameters = default_body_parameters());
+
+/// Names of the hand chains of one side, thumb first: "r_thumb", "r_index", ...
+std::vector<std::string> finger_chain_names(char side);
+
+}  // namespace prehend

@@ -1,0 +1,64 @@
+#pragma once
+// Forward kinematics and Jacobians over a Body.
+//
+// BodyState is the per-run data (Pinocchio's Model/Data split): sized once
+// from a Body and never resized in a tick. Frames are named by what they map:
+// world_from_joint[j] maps joint-j coordinates to world coordinates.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+#include "prehend/engine/body.h"
+
+namespace prehend {
+
+struct BodyState {
+  explicit BodyState(const Body& body);
+
+  Eigen::VectorXd q;                                   ///< DOF values (rad), Body DOF order
+  Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();  ///< where the human stands (m)
+  std::vector<Eigen::Isometry3d> world_from_joint;     ///< per joint, valid after forward kinematics
+};
+
+/// parent_from_joint for joint j given that joint's DOF values q_joint
+/// (joint_dof_count(j) values): T(offset) * R(axis0, q0) * R(axis1, q1) * ...
+Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q_joint);
+
+/// World transforms of every joint from state.q and state.world_from_body.
+void forward_kinematics(const Body& body, BodyState& state);
+
+/// World transforms of joint `first` and all its descendants only; the parent
+/// of `first` must be up to date. A finger chain recomputed alone costs a few
+/// joints, not the whole body (used by finger IK and contact bisection).
+void update_subtree(const Body& body, JointId first, BodyState& state);
+
+/// World position of a point given in joint j's frame.
+inline Eigen::Vector3d world_point(const BodyState& state, JointId j, const Eigen::Vector3d& joint_point) {
+  return state.world_from_joint[j] * joint_point;
+}
+
+/// How couplings enter a Jacobian.
+enum class CouplingMode {
+  /// Each coupled DOF's column is added, times d(dependent)/d(driver), into its
+  /// driver's column; the columns of Proportional dependents become zero, since
+  /// they are not free (paper 001 §3.2).
+  Folded,
+  /// Every DOF as an independent variable.
+  Independent,
+};
+
+/// Jacobian of a point fixed to joint `joint`'s frame (given in world
+/// coordinates) with respect to `dofs`: 6 x dofs.size(), rows 0-2 the linear
+/// velocity (m/rad), rows 3-5 the angular velocity (world frame). DOFs that do
+/// not move the point give zero columns. Needs up-to-date world transforms.
+/// J must already have 6 rows and dofs.size() columns.
+void point_jacobian(const Body& body, const BodyState& state, JointId joint, const Eigen::Vector3d& world_point,
+                    std::span<const DofId> dofs, Eigen::Ref<Eigen::MatrixXd> J,
+                    CouplingMode mode = CouplingMode::Folded);
+
+/// World axis of DOF d (valid after forward kinematics).
+Eigen::Vector3d dof_world_axis(const Body& body, const BodyState& state, DofId d);
+
+}  // namespace prehend

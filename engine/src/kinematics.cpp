@@ -1,0 +1,77 @@
+#include "prehend/engine/kinematics.h"
+
+#include <cassert>
+
+namespace prehend {
+
+BodyState::BodyState(const Body& body)
+    : q(Eigen::VectorXd::Zero(body.dof_count())),
+      world_from_joint(body.joint_count(), Eigen::Isometry3d::Identity()) {}
+
+Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q_joint) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = body.offset(j);
+  const DofId first = body.first_dof(j);
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  for (int k = 0; k < body.joint_dof_count(j); ++k)
+    r = r * Eigen::AngleAxisd(q_joint[k], body.dof_axis(first + k)).toRotationMatrix();
+  t.linear() = r;
+  return t;
+}
+
+namespace {
+
+inline void update_joint(const Body& body, JointId j, BodyState& state) {
+  const Eigen::Isometry3d local = parent_from_joint(body, j, state.q.data() + body.first_dof(j));
+  const JointId p = body.parent(j);
+  state.world_from_joint[j] = (p == kNoParent ? state.world_from_body : state.world_from_joint[p]) * local;
+}
+
+}  // namespace
+
+void forward_kinematics(const Body& body, BodyState& state) {
+  for (JointId j = 0; j < body.joint_count(); ++j) update_joint(body, j, state);
+}
+
+void update_subtree(const Body& body, JointId first, BodyState& state) {
+  for (JointId j = first; j < body.subtree_end(first); ++j) update_joint(body, j, state);
+}
+
+Eigen::Vector3d dof_world_axis(const Body& body, const BodyState& state, DofId d) {
+  const JointId j = body.dof_joint(d);
+  const JointId p = body.parent(j);
+  Eigen::Matrix3d r = p == kNoParent ? state.world_from_body.linear() : state.world_from_joint[p].linear();
+  const DofId first = body.first_dof(j);
+  for (DofId k = first; k < d; ++k) r = r * Eigen::AngleAxisd(state.q[k], body.dof_axis(k)).toRotationMatrix();
+  return r * body.dof_axis(d);
+}
+
+void point_jacobian(const Body& body, const BodyState& state, JointId joint, const Eigen::Vector3d& world_point,
+                    std::span<const DofId> dofs, Eigen::Ref<Eigen::MatrixXd> J, CouplingMode mode) {
+  assert(J.rows() == 6 && J.cols() == static_cast<Eigen::Index>(dofs.size()));
+  J.setZero();
+  auto column_of = [&](DofId d) {
+    const JointId j = body.dof_joint(d);
+    Eigen::Matrix<double, 6, 1> col = Eigen::Matrix<double, 6, 1>::Zero();
+    if (!body.is_ancestor_or_self(j, joint)) return col;
+    const Eigen::Vector3d w = dof_world_axis(body, state, d);
+    const Eigen::Vector3d pivot = state.world_from_joint[j].translation();
+    col.head<3>() = w.cross(world_point - pivot);
+    col.tail<3>() = w;
+    return col;
+  };
+  for (std::size_t c = 0; c < dofs.size(); ++c) {
+    if (mode == CouplingMode::Folded && body.dof_is_dependent(dofs[c])) continue;
+    J.col(c) = column_of(dofs[c]);
+  }
+  if (mode != CouplingMode::Folded) return;
+  for (const Coupling& coupling : body.couplings()) {
+    for (std::size_t c = 0; c < dofs.size(); ++c) {
+      if (dofs[c] != coupling.driver) continue;
+      const double slope = body.coupling_slope(coupling, state.q);
+      if (slope != 0.0) J.col(c) += slope * column_of(coupling.dependent);
+    }
+  }
+}
+
+}  // namespace prehend

@@ -1,0 +1,6 @@
+add_library(prehend_motor
+  src/dof_merge.cpp
+)
+add_library(prehend::motor ALIAS prehend_motor)
+target_include_directories(prehend_motor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(prehend_motor PUBLIC prehend::engine)

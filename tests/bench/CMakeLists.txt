@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+
+# Arm IK against KDL's ChainIkSolverPos_LMA on the same chain and targets.
+add_executable(ik_bench ik_bench.cpp)
+target_link_libraries(ik_bench PRIVATE prehend::engine benchmark::benchmark PkgConfig::KDL)
+
+# A short run under ctest checks that the benchmark still works (its figures
+# are read from a full run: see docs/performance.md).
+add_test(NAME bench.ik_smoke COMMAND ik_bench --targets=200 --benchmark_min_time=0.01)
+set_tests_properties(bench.ik_smoke PROPERTIES PASS_REGULAR_EXPRESSION "prehend/KDL speed ratio")

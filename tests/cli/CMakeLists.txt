@@ -1,0 +1,25 @@
+# The command line, run as a user would: each case checks the exit code and
+# what the program prints (tests/cli/expect.cmake).
+function(prehend_cli_test name expected_code pattern)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:prehend> "-DARGS=${ARGN}"
+                   -DEXPECTED_CODE=${expected_code} "-DPATTERN=${pattern}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+endfunction()
+
+prehend_cli_test(version 0 "^prehend [0-9]+\\.[0-9]+\\.[0-9]+" --version)
+prehend_cli_test(help 0 "Subcommands:.*body.*ik" --help)
+prehend_cli_test(no_subcommand 2 "A subcommand is required")
+prehend_cli_test(unknown_option 2 "--bogus" body --bogus)
+prehend_cli_test(body_table 0 "50 joints, 77 DOFs \\(arm chain 7 DOFs, hand 23 DOFs with the wrist\\).*r_carpal_distal_interphalangeal_2 .*flexion \\[-10, 90\\] coupled" body)
+prehend_cli_test(body_json 0 "\"dof_count\": 77.*\"name\": \"r_metacarpophalangeal_2.abduction\"" body --json)
+prehend_cli_test(body_small_woman 0 "\"stature\": 1.52,.*\"hand_length\": 0.165" body --stature 152cm --hand-length 165mm --hand-breadth 0.069 --json)
+prehend_cli_test(body_tall_man 0 "stature 1.870 m, hand length 0.205 m" body --stature 1.87 --hand-length 0.205)
+prehend_cli_test(body_stature_5m 2 "error: stature 5.000 m is outside the supported range 1.200 m to 2.300 m" body --stature 5)
+prehend_cli_test(body_negative_hand 2 "error: hand length must be positive, got '-0.1'" body --hand-length=-0.1)
+prehend_cli_test(body_wrong_unit 2 "error: expected a length, got '70kg' \\(kg is a unit of mass\\)" body --stature 70kg)
+prehend_cli_test(ik_reach 0 "full pose.*: converged in" ik --target=-0.25,1.1,0.35 --rotation=-90,0,0)
+prehend_cli_test(ik_json 0 "\"status\": \"converged\"" ik --target=-0.25,1.1,0.35 --json)
+prehend_cli_test(ik_transpose 0 "Jacobian transpose, position only.*converged" ik --target=-0.25,1.1,0.35 --method transpose)
+prehend_cli_test(ik_unreachable 1 "unreachable after .* \\(residual 1\\.[0-9]+ m" ik --target=-0.2,1.0,2.4 --rotation=-90,0,0)
+prehend_cli_test(ik_bad_target 2 "error: --target needs three comma-separated values, got '1,2'" ik --target 1,2)

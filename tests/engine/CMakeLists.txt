@@ -1,0 +1,11 @@
+add_executable(engine_tests
+  body_test.cpp
+  anthropometry_test.cpp
+  body_parameters_test.cpp
+  kinematics_test.cpp
+  arm_ik_test.cpp
+  finger_ik_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE prehend::engine GTest::gtest_main)
+target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)

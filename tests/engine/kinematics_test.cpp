@@ -1,0 +1,193 @@
+#include "prehend/engine/kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "prehend/engine/anthropometry.h"
+#include "test_support.h"
+
+namespace prehend {
+namespace {
+
+using Eigen::Vector3d;
+using test::kDeg;
+
+class Kinematics : public ::testing::Test {
+ protected:
+  Kinematics() : body_(make_body({1.75, 0.19, 0.087})), state_(body_) {}
+  Vector3d at(const char* joint) const { return state_.world_from_joint[body_.joint(joint)].translation(); }
+  Vector3d tip(const char* chain) const {
+    const Chain& c = body_.chain(chain);
+    return world_point(state_, c.tip, c.tip_point);
+  }
+  Body body_;
+  BodyState state_;
+};
+
+TEST_F(Kinematics, RestPoseHangsTheArmsStraightDown) {
+  forward_kinematics(body_, state_);
+  const Vector3d shoulder = at("r_shoulder"), wrist = at("r_radiocarpal");
+  EXPECT_NEAR(shoulder.y(), 0.818 * 1.75, 1e-12);
+  EXPECT_LT(shoulder.x(), 0.0);  // the right side is at -X
+  EXPECT_NEAR((wrist - shoulder - Vector3d(0, -(0.186 + 0.146) * 1.75, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(at("l_shoulder").x(), -shoulder.x(), 1e-12);
+}
+
+TEST_F(Kinematics, ArmStraightOutPutsTheFingertipWhereTheLengthsSay) {
+  state_.q[body_.dof("r_shoulder.flexion")] = 90 * kDeg;
+  forward_kinematics(body_, state_);
+  const Vector3d d = tip("r_middle") - at("r_shoulder");
+  // upper arm + forearm (fractions of stature) + carpal, metacarpal and three
+  // phalanges of the middle finger (fractions of hand length, summing to 1).
+  EXPECT_NEAR(d.z(), (0.186 + 0.146) * 1.75 + (0.072 + 0.373 + 0.277 + 0.170 + 0.108) * 0.19, 1e-12);
+  EXPECT_NEAR(d.x(), 0.0, 1e-12);
+  EXPECT_NEAR(d.y(), 0.12 * 0.087, 1e-12);  // the middle MCP sits 0.12 B towards the thumb, now up
+}
+
+TEST_F(Kinematics, ElbowFlexionPointsTheForearmForward) {
+  state_.q[body_.dof("r_elbow.flexion")] = 90 * kDeg;
+  forward_kinematics(body_, state_);
+  EXPECT_NEAR((at("r_radiocarpal") - at("r_elbow") - Vector3d(0, 0, 0.146 * 1.75)).norm(), 0.0, 1e-12);
+}
+
+TEST_F(Kinematics, FingerFlexionCurlsTowardsThePalm) {
+  forward_kinematics(body_, state_);
+  const Vector3d open = tip("r_index") - at("r_radiocarpal");
+  state_.q[body_.dof("r_metacarpophalangeal_2.flexion")] = 90 * kDeg;
+  forward_kinematics(body_, state_);
+  const Vector3d bent = tip("r_index") - at("r_metacarpophalangeal_2");
+  // The right palm faces +X at rest: a 90 deg MCP flexion points the finger there.
+  EXPECT_GT(bent.x(), 0.99 * bent.norm());
+  EXPECT_LT(open.x(), 1e-9);
+}
+
+TEST_F(Kinematics, BodyFrameMovesEverything) {
+  forward_kinematics(body_, state_);
+  const Vector3d before = tip("l_index");
+  state_.world_from_body = Eigen::Translation3d(1, 0, 2) * Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitY());
+  forward_kinematics(body_, state_);
+  EXPECT_NEAR((tip("l_index") - state_.world_from_body * before).norm(), 0.0, 1e-12);
+}
+
+TEST_F(Kinematics, SubtreeUpdateMatchesFullForwardKinematics) {
+  std::mt19937_64 rng(7);
+  test::randomize(body_, body_.chain("r_arm").dofs, rng, state_.q);
+  forward_kinematics(body_, state_);
+  BodyState partial = state_;
+  test::randomize(body_, body_.chain("r_index").dofs, rng, state_.q);
+  partial.q = state_.q;
+  forward_kinematics(body_, state_);
+  update_subtree(body_, body_.chain("r_index").joints.front(), partial);
+  for (JointId j = 0; j < body_.joint_count(); ++j)
+    EXPECT_TRUE(partial.world_from_joint[j].isApprox(state_.world_from_joint[j], 1e-14)) << body_.joint_name(j);
+}
+
+// Position and rotation of a frame as a function of q, for finite differences.
+struct Sample {
+  Vector3d p;
+  Eigen::Matrix3d r;
+};
+
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.angle() * aa.axis();
+}
+
+class JacobianFiniteDifferences : public Kinematics {
+ protected:
+  Sample sample(const Eigen::VectorXd& q, JointId joint, const Vector3d& local, bool couple) {
+    BodyState s(body_);
+    s.q = q;
+    if (couple) body_.constrain(s.q);
+    forward_kinematics(body_, s);
+    return {s.world_from_joint[joint] * local, s.world_from_joint[joint].linear()};
+  }
+  // Central (or forward) differences of the point's position and frame rotation.
+  Eigen::MatrixXd numeric(const Eigen::VectorXd& q, const std::vector<DofId>& dofs, JointId joint,
+                          const Vector3d& local, bool couple, bool forward_only = false) {
+    const double h = 1e-6;
+    Eigen::MatrixXd J(6, dofs.size());
+    for (std::size_t c = 0; c < dofs.size(); ++c) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[dofs[c]] += h;
+      if (!forward_only) qm[dofs[c]] -= h;
+      const Sample a = sample(qp, joint, local, couple), b = sample(qm, joint, local, couple);
+      const double step = forward_only ? h : 2 * h;
+      J.col(c).head<3>() = (a.p - b.p) / step;
+      J.col(c).tail<3>() = rotation_vector(a.r * b.r.transpose()) / step;
+    }
+    return J;
+  }
+};
+
+TEST_F(JacobianFiniteDifferences, ArmAndFingerOnRandomPoses) {
+  std::mt19937_64 rng(2024);
+  std::vector<DofId> dofs = body_.chain("r_arm").dofs;
+  for (const std::string& f : finger_chain_names('r'))
+    for (DofId d : body_.chain(f).dofs) dofs.push_back(d);
+  for (int trial = 0; trial < 25; ++trial) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(body_.dof_count());
+    test::randomize(body_, dofs, rng, q, 2 * kDeg);
+    state_.q = q;
+    forward_kinematics(body_, state_);
+    for (const char* chain : {"r_index", "r_thumb", "r_little"}) {
+      const Chain& c = body_.chain(chain);
+      const Vector3d point = world_point(state_, c.tip, c.tip_point);
+      Eigen::MatrixXd J(6, dofs.size());
+      point_jacobian(body_, state_, c.tip, point, dofs, J, CouplingMode::Independent);
+      const Eigen::MatrixXd N = numeric(q, dofs, c.tip, c.tip_point, false);
+      EXPECT_LT((J - N).cwiseAbs().maxCoeff(), 1e-6) << chain << " trial " << trial;
+    }
+  }
+}
+
+TEST_F(JacobianFiniteDifferences, FoldedCouplingsMatchTheCoupledMotion) {
+  // DIP = 2/3 PIP goes into the PIP column; the DIP column is zero.
+  std::mt19937_64 rng(99);
+  const Chain& index = body_.chain("r_index");
+  const DofId abd = body_.dof("r_metacarpophalangeal_2.abduction");
+  for (int trial = 0; trial < 25; ++trial) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(body_.dof_count());
+    test::randomize(body_, index.dofs, rng, q, 2 * kDeg);
+    const auto [lo, hi] = body_.effective_limits(abd, q);
+    q[abd] = 0.5 * (trial % 2 ? lo : hi);  // strictly inside the narrowed range
+    state_.q = q;
+    forward_kinematics(body_, state_);
+    const Vector3d point = world_point(state_, index.tip, index.tip_point);
+    Eigen::MatrixXd J(6, index.dofs.size());
+    point_jacobian(body_, state_, index.tip, point, index.dofs, J, CouplingMode::Folded);
+    const Eigen::MatrixXd N = numeric(q, index.dofs, index.tip, index.tip_point, true);
+    for (std::size_t c = 0; c < index.dofs.size(); ++c) {
+      if (body_.dof_is_dependent(index.dofs[c])) {
+        EXPECT_EQ(J.col(c).norm(), 0.0);
+        continue;
+      }
+      EXPECT_LT((J.col(c) - N.col(c)).cwiseAbs().maxCoeff(), 1e-6) << body_.dof_name(index.dofs[c]);
+    }
+  }
+}
+
+TEST_F(JacobianFiniteDifferences, FoldedAbductionNarrowingOnItsBound) {
+  // With the abduction resting on its narrowed bound, MCP flexion also moves
+  // the abduction: the flexion column carries the abduction column times the
+  // slope of the bound (checked by a forward difference, the side where the
+  // bound pulls the abduction along).
+  const Chain& index = body_.chain("r_index");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(body_.dof_count());
+  q[body_.dof("r_metacarpophalangeal_2.flexion")] = 40 * kDeg;
+  q[body_.dof("r_metacarpophalangeal_2.abduction")] = 20 * kDeg;  // clamped onto the bound
+  body_.constrain(q);
+  state_.q = q;
+  forward_kinematics(body_, state_);
+  const Vector3d point = world_point(state_, index.tip, index.tip_point);
+  Eigen::MatrixXd J(6, index.dofs.size()), Jfree(6, index.dofs.size());
+  point_jacobian(body_, state_, index.tip, point, index.dofs, J, CouplingMode::Folded);
+  point_jacobian(body_, state_, index.tip, point, index.dofs, Jfree, CouplingMode::Independent);
+  const Eigen::MatrixXd N = numeric(q, index.dofs, index.tip, index.tip_point, true, true);
+  EXPECT_LT((J.col(0) - N.col(0)).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_GT((J.col(0) - Jfree.col(0)).norm(), 1e-3);  // the coupling really changed the column
+}
+
+}  // namespace
+}  // namespace prehend
