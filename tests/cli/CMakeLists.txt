@@ -23,3 +23,10 @@ prehend_cli_test(ik_json 0 "\"status\": \"converged\"" ik --target=-0.25,1.1,0.3
 prehend_cli_test(ik_transpose 0 "Jacobian transpose, position only.*converged" ik --target=-0.25,1.1,0.35 --method transpose)
 prehend_cli_test(ik_unreachable 1 "unreachable after .* \\(residual 1\\.[0-9]+ m" ik --target=-0.2,1.0,2.4 --rotation=-90,0,0)
 prehend_cli_test(ik_bad_target 2 "error: --target needs three comma-separated values, got '1,2'" ik --target 1,2)
+
+# Examples run as tests.
+add_test(NAME example.reach_population
+         COMMAND bash ${PROJECT_SOURCE_DIR}/examples/reach_population.sh $<TARGET_FILE:prehend>)
+set_tests_properties(example.reach_population PROPERTIES
+                     PASS_REGULAR_EXPRESSION "stature 1.87 m.*converged"
+                     FAIL_REGULAR_EXPRESSION "unreachable|iteration limit|error")
