@@ -161,20 +161,23 @@ class BodyBuilder {
     }
 
     // Thumb: the relaxed thumb points distally, radially and a little palmar.
-    // CMC flexion sweeps it across the palm (ulnar), CMC abduction lifts it off
-    // the palm; MCP and IP flexion curl the tip towards its pad.
+    // CMC flexion sweeps it across the palm towards the little finger (axis
+    // about the palm normal), CMC abduction lifts it off the palm. The thumb is
+    // pronated against the fingers, so MCP and IP flex nearly in the plane of
+    // the palm: about the same palm normal, tilted 20 deg so that flexing also
+    // brings the tip palmar, towards the fingers (opposition).
     const Vector3d d = Vector3d(0.3, -0.8, 0.5).normalized();
     const Vector3d palm_normal = (Vector3d::UnitX() - Vector3d::UnitX().dot(d) * d).normalized();
-    const Vector3d pad_guess(0.5, 0.0, -1.0);
-    const Vector3d pad = (pad_guess - pad_guess.dot(d) * d).normalized();
-    const Vector3d thumb_flexion = d.cross(pad);
+    const Vector3d lift = d.cross(palm_normal);  // rotation about it moves d towards the palm normal
+    const double tilt = 20.0 * kDeg;
+    const Vector3d thumb_flexion = (std::cos(tilt) * palm_normal + std::sin(tilt) * lift).normalized();
     const Vector3d cmc = wrist + P(Vector3d(len("thumb_cmc_palmar"), -len("thumb_cmc_along"), len("thumb_cmc_across")));
     const Vector3d dd = P(d);
     const Vector3d mcp1 = cmc + len("thumb_metacarpal") * dd;
     const Vector3d ip1 = mcp1 + len("thumb_proximal") * dd;
     const Vector3d tip1 = ip1 + len("thumb_distal") * dd;
     add(s + "_carpometacarpal_1", s + "_radiocarpal", cmc, s + "_metacarpal_1", mcp1, 1.15 * r,
-        A({{"flexion", palm_normal}, {"abduction", d.cross(palm_normal)}}));
+        A({{"flexion", palm_normal}, {"abduction", lift}}));
     add(s + "_metacarpophalangeal_1", s + "_carpometacarpal_1", mcp1, s + "_carpal_proximal_phalanx_1", ip1, 1.05 * r,
         A({{"flexion", thumb_flexion}}));
     add(s + "_carpal_interphalangeal_1", s + "_metacarpophalangeal_1", ip1, s + "_carpal_distal_phalanx_1", tip1,
