@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "prehend/engine/error.h"
+#include "halton.h"
 
 namespace prehend {
 namespace {
@@ -20,16 +21,6 @@ Eigen::Vector3d rotation_error(const Eigen::Matrix3d& from, const Eigen::Matrix3
   const double s = dq.vec().norm();
   if (s < 1e-12) return 2.0 * dq.vec();
   return (2.0 * std::atan2(s, dq.w()) / s) * dq.vec();
-}
-
-// Deterministic low-discrepancy numbers in [0, 1): Halton sequence in `base`.
-double halton(int index, int base) {
-  double f = 1.0, r = 0.0;
-  for (int i = index; i > 0; i /= base) {
-    f /= base;
-    r += f * (i % base);
-  }
-  return r;
 }
 
 }  // namespace
@@ -199,9 +190,8 @@ ArmIk::Vector ArmIk::start_posture(int attempt) const {
   // Attempt 1 starts from the comfortable posture; later ones from a fixed
   // Halton sequence over the central 80% of each range.
   if (attempt == 1) return comfort_;
-  static constexpr int kPrimes[kMaxDofs] = {2, 3, 5, 7, 11, 13, 17, 19};
   Vector x(n_);
-  for (int k = 0; k < n_; ++k) x[k] = lo_[k] + (0.1 + 0.8 * halton(attempt, kPrimes[k])) * (hi_[k] - lo_[k]);
+  for (int k = 0; k < n_; ++k) x[k] = detail::restart_value(attempt, k, lo_[k], hi_[k]);
   return x;
 }
 

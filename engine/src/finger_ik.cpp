@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "prehend/engine/error.h"
+#include "halton.h"
 
 namespace prehend {
 namespace {
@@ -18,15 +19,6 @@ double best_angle(const Eigen::Vector3d& w, const Eigen::Vector3d& a, const Eige
   const Eigen::Vector3d pb = b - w.dot(b) * w;
   if (pa.squaredNorm() < 1e-18 || pb.squaredNorm() < 1e-18) return 0.0;
   return std::atan2(w.dot(pa.cross(pb)), pa.dot(pb));
-}
-
-double halton(int index, int base) {
-  double f = 1.0, r = 0.0;
-  for (int i = index; i > 0; i /= base) {
-    f /= base;
-    r += f * (i % base);
-  }
-  return r;
 }
 
 class FingerCcd {
@@ -49,11 +41,10 @@ class FingerCcd {
   // Start posture of restart `attempt` (>= 1): mid-range, then a fixed Halton
   // sequence over the ranges, so restarts are deterministic.
   void load_start(int attempt) {
-    static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
     for (std::size_t c = 0; c < chain_.dofs.size(); ++c) {
       const DofId d = chain_.dofs[c];
-      const double u = attempt == 1 ? 0.5 : 0.1 + 0.8 * halton(attempt, kPrimes[c]);
-      state_.q[d] = body_.dof_min(d) + u * (body_.dof_max(d) - body_.dof_min(d));
+      const double lo = body_.dof_min(d), hi = body_.dof_max(d);
+      state_.q[d] = attempt == 1 ? 0.5 * (lo + hi) : detail::restart_value(attempt, static_cast<int>(c), lo, hi);
     }
     body_.constrain(state_.q);
     update_subtree(body_, chain_.joints.front(), state_);
