@@ -5,6 +5,7 @@ add_executable(prehend
   main.cpp
   body_command.cpp
   ik_command.cpp
+  scene_command.cpp
   cli_support.cpp
 )
 target_link_libraries(prehend PRIVATE prehend::plans nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 
 Action add_body_command(CLI::App& app);
 Action add_ik_command(CLI::App& app);
+Action add_scene_command(CLI::App& app);
 
 }  // namespace prehend::cli

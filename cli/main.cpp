@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 
   const prehend::cli::Action body = prehend::cli::add_body_command(app);
   const prehend::cli::Action ik = prehend::cli::add_ik_command(app);
+  const prehend::cli::Action scene = prehend::cli::add_scene_command(app);
 
   try {
     app.parse(argc, argv);
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("body")) return body();
     if (app.got_subcommand("ik")) return ik();
+    if (app.got_subcommand("scene")) return scene();
   } catch (const prehend::InputError& e) {
     std::cerr << "prehend: error: " << e.what() << "\n";
     return 2;

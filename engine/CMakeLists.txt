@@ -1,3 +1,11 @@
+find_package(PkgConfig REQUIRED)
+find_package(assimp REQUIRED)
+# Bullet has no imported CMake target; pkg-config's is the clean route. The
+# prefix must not be BULLET (it collides with CMake's FindBullet variables).
+# Double precision: float GJK misplaces a sphere against a cylinder by up to
+# 9 mm (measured), far beyond the 2 mm contact tolerance.
+pkg_check_modules(BULLETCOLL REQUIRED IMPORTED_TARGET bullet-float64)
+
 add_library(prehend_engine
   src/error.cpp
   src/body.cpp
@@ -7,8 +15,14 @@ add_library(prehend_engine
   src/ik_result.cpp
   src/arm_ik.cpp
   src/finger_ik.cpp
+  src/primitive.cpp
+  src/mesh_import.cpp
+  src/primitive_fit.cpp
+  src/scene.cpp
+  src/hand_sensors.cpp
+  src/collision_world.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL)
 target_compile_definitions(prehend_engine PRIVATE PREHEND_DEFAULT_ASSET_DIR="${PREHEND_ASSET_DIR}")

@@ -1,6 +1,10 @@
+find_package(tinyxml2 REQUIRED)
+
 add_library(prehend_plans
   src/units.cpp
+  src/xml_reader.cpp
+  src/scene_file.cpp
 )
 add_library(prehend::plans ALIAS prehend_plans)
 target_include_directories(prehend_plans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_plans PUBLIC prehend::behaviors)
+target_link_libraries(prehend_plans PUBLIC prehend::behaviors PRIVATE tinyxml2::tinyxml2)

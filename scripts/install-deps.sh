@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtinyxml2-dev libbullet-dev libassimp-dev libqhull-dev
   libosmesa6-dev libpng-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
   nlohmann-json3-dev libcli11-dev
   liborocos-kdl-dev
 )

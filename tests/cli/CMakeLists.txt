@@ -30,3 +30,18 @@ add_test(NAME example.reach_population
 set_tests_properties(example.reach_population PROPERTIES
                      PASS_REGULAR_EXPRESSION "stature 1.87 m.*converged"
                      FAIL_REGULAR_EXPRESSION "unreachable|iteration limit|error")
+
+# Scenes.
+set(KITCHEN ${PROJECT_SOURCE_DIR}/assets/scenes/kitchen.xml)
+prehend_cli_test(scene_validate 0 "kitchen.xml: ok \\(7 objects, 1 humans\\)" scene validate ${KITCHEN})
+prehend_cli_test(scene_info 0 "glass +mesh .*glass.obj \\(2432 triangles\\).*part body +cylinder" scene info ${KITCHEN})
+prehend_cli_test(scene_info_json 0 "\"name\": \"glass\",.*\"triangles\": 2432.*\"parts\": \\[.*\"name\": \"body\".*\"humans\": \\[.*\"name\": \"alice\"" scene info ${KITCHEN} --json)
+prehend_cli_test(scene_missing_file 2 "error: .*nope.xml: cannot open the scene file" scene validate nope.xml)
+prehend_cli_test(scene_bad 2 "error: .*bad_part.xml:4: part 'handle' of object 'mug' reaches 60.0 mm outside" scene validate ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_part.xml)
+
+# The scenes of the asset library are valid against the published schema.
+find_program(XMLLINT xmllint)
+if(XMLLINT)
+  file(GLOB PREHEND_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.xml)
+  add_test(NAME schema.scenes COMMAND ${XMLLINT} --noout --schema ${PROJECT_SOURCE_DIR}/plans/schema/scene.xsd ${PREHEND_SCENES})
+endif()

@@ -5,6 +5,7 @@ add_executable(engine_tests
   kinematics_test.cpp
   arm_ik_test.cpp
   finger_ik_test.cpp
+  collision_world_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE prehend::engine GTest::gtest_main)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

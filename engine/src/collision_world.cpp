@@ -1,0 +1,381 @@
+// Design note. Needs: classify 42 sensor spheres against a few objects every
+// tick, fast and deterministic, plus the held object against the rest.
+// Approach: one btCollisionWorld; sensors, objects and (while an object is
+// held) a convex proxy of the held object are collision objects whose filter
+// groups say who may touch whom:
+//   object (free)  group kObject      mask kSensor | kHeldProxy
+//   object (held)  group kHeldExact   mask kSensor            (fingers keep feeling it)
+//   held proxy     group kHeldProxy   mask kObject            (the glass against the table)
+//   sensor         group kSensor      mask kObject | kHeldExact
+// The broadphase keeps far-apart pairs out of the narrow phase. Each pass
+// clears the persistent manifolds first, so every point is this tick's, then
+// keeps the deepest point of each manifold with distance <= 0 (Bullet also
+// reports positive distances up to its breaking threshold, and a mesh gives
+// a point per overlapping triangle).
+
+#include "prehend/engine/collision_world.h"
+
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+
+#include <algorithm>
+#include <tuple>
+
+#include "prehend/engine/error.h"
+
+namespace prehend {
+namespace {
+
+enum Group : int { kObject = 1, kSensor = 2, kHeldProxy = 4, kHeldExact = 8 };
+enum Role : int { kRoleObject = 1, kRoleSensor = 2, kRoleProxy = 3 };
+constexpr btScalar kShapeMargin = btScalar(0.0005);
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+btTransform bt(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
+  btMatrix3x3 basis(btScalar(r(0, 0)), btScalar(r(0, 1)), btScalar(r(0, 2)), btScalar(r(1, 0)), btScalar(r(1, 1)),
+                    btScalar(r(1, 2)), btScalar(r(2, 0)), btScalar(r(2, 1)), btScalar(r(2, 2)));
+  return btTransform(basis, bt(Eigen::Vector3d(t.translation())));
+}
+
+Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = t.getBasis()[r][c];
+  out.translation() = eig(t.getOrigin());
+  return out;
+}
+
+std::unique_ptr<btCollisionShape> primitive_shape(const Primitive& p) {
+  std::unique_ptr<btConvexInternalShape> s;
+  switch (p.kind) {
+    case PrimitiveKind::Box: s = std::make_unique<btBoxShape>(bt(p.half_extents)); break;
+    case PrimitiveKind::Cylinder:
+      s = std::make_unique<btCylinderShape>(btVector3(btScalar(p.radius), btScalar(p.half_height), btScalar(p.radius)));
+      break;
+    case PrimitiveKind::Sphere: return std::make_unique<btSphereShape>(btScalar(p.radius));
+    case PrimitiveKind::Capsule:
+      return std::make_unique<btCapsuleShape>(btScalar(p.radius), btScalar(2.0 * p.half_height));
+  }
+  // Box and cylinder keep their outer size; a small margin only rounds edges.
+  s->setMargin(kShapeMargin);
+  return s;
+}
+
+}  // namespace
+
+const char* to_string(ContactState state) {
+  switch (state) {
+    case ContactState::NotCollide: return "not-collide";
+    case ContactState::Contact: return "contact";
+    case ContactState::Collide: return "collide";
+  }
+  return "?";
+}
+
+const char* to_string(ContactEventKind kind) {
+  switch (kind) {
+    case ContactEventKind::ContactBegin: return "contact-begin";
+    case ContactEventKind::CollideBegin: return "collide-begin";
+    case ContactEventKind::CollideEnd: return "collide-end";
+    case ContactEventKind::ContactEnd: return "contact-end";
+  }
+  return "?";
+}
+
+struct CollisionWorld::Impl {
+  struct Body {
+    std::unique_ptr<btTriangleMesh> triangles;      // mesh data (meshes only)
+    std::unique_ptr<btCollisionShape> shape;        // exact shape
+    std::unique_ptr<btCollisionShape> proxy_shape;  // convex hull (meshes only)
+    btCollisionObject exact;
+    btCollisionObject proxy;                        // in the world only while held
+    std::string name;
+  };
+  struct Sensor {
+    std::unique_ptr<btSphereShape> shape;
+    btCollisionObject object;
+  };
+
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+  std::vector<std::unique_ptr<Body>> objects;
+  std::vector<std::unique_ptr<Sensor>> sensors;
+};
+
+CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()), tolerance_(scene.tolerance) {
+  impl_->world.setForceUpdateAllAabbs(false);  // static objects keep their bounds
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    auto body = std::make_unique<Impl::Body>();
+    body->name = o.name;
+    if (const auto* prim = std::get_if<Primitive>(&o.shape)) {
+      body->shape = primitive_shape(*prim);
+    } else {
+      const TriangleMesh& mesh = *std::get<std::shared_ptr<const TriangleMesh>>(o.shape);
+      body->triangles = std::make_unique<btTriangleMesh>(true, false);
+      for (const auto& t : mesh.triangles)
+        body->triangles->addTriangle(bt(mesh.vertices[t[0]]), bt(mesh.vertices[t[1]]), bt(mesh.vertices[t[2]]));
+      body->shape = std::make_unique<btBvhTriangleMeshShape>(body->triangles.get(), true);
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : mesh.vertices) hull->addPoint(bt(v), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      hull->setMargin(kShapeMargin);
+      body->proxy_shape = std::move(hull);
+    }
+    body->exact.setCollisionShape(body->shape.get());
+    body->exact.setWorldTransform(bt(o.world_from_object));
+    body->exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    body->exact.setActivationState(ISLAND_SLEEPING);
+    body->exact.setUserIndex(kRoleObject);
+    body->exact.setUserIndex2(static_cast<int>(i));
+    body->proxy.setCollisionShape(body->proxy_shape ? body->proxy_shape.get() : body->shape.get());
+    body->proxy.setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    body->proxy.setUserIndex(kRoleProxy);
+    body->proxy.setUserIndex2(static_cast<int>(i));
+    impl_->world.addCollisionObject(&body->exact, kObject, kSensor | kHeldProxy);
+    impl_->objects.push_back(std::move(body));
+  }
+  attachments_.resize(scene.objects.size());
+  const std::size_t pairs = 64 * (scene.objects.size() + 1);
+  contacts_.reserve(pairs);
+  previous_.reserve(pairs);
+  events_.reserve(2 * pairs);
+  object_contacts_.reserve(pairs);
+}
+
+CollisionWorld::~CollisionWorld() {
+  for (auto& s : impl_->sensors) impl_->world.removeCollisionObject(&s->object);
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
+    impl_->world.removeCollisionObject(&impl_->objects[i]->exact);
+    if (attachments_[i].active) impl_->world.removeCollisionObject(&impl_->objects[i]->proxy);
+  }
+}
+
+int CollisionWorld::object_count() const { return static_cast<int>(impl_->objects.size()); }
+
+ObjectId CollisionWorld::object_id(std::string_view name) const {
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i)
+    if (impl_->objects[i]->name == name) return static_cast<ObjectId>(i);
+  throw InputError("no object '" + std::string(name) + "' in the scene");
+}
+
+const std::string& CollisionWorld::object_name(ObjectId id) const { return impl_->objects.at(id)->name; }
+
+Eigen::Isometry3d CollisionWorld::object_pose(ObjectId id) const {
+  return eig(impl_->objects.at(id)->exact.getWorldTransform());
+}
+
+SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs) {
+  const SensorId first = sensor_count();
+  for (const SensorDef& def : defs) {
+    if (!(def.radius > 0.0)) throw InputError("sensor '" + def.name + "' needs a positive radius");
+    auto s = std::make_unique<Impl::Sensor>();
+    s->shape = std::make_unique<btSphereShape>(btScalar(def.radius));
+    s->object.setCollisionShape(s->shape.get());
+    s->object.setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    s->object.setActivationState(DISABLE_DEACTIVATION);
+    s->object.setUserIndex(kRoleSensor);
+    s->object.setUserIndex2(sensor_count());
+    impl_->world.addCollisionObject(&s->object, kSensor, kObject | kHeldExact);
+    impl_->sensors.push_back(std::move(s));
+    sensors_.push_back({def, human, ContactState::NotCollide});
+  }
+  contacts_.reserve(contacts_.capacity() + 4 * defs.size());
+  previous_.reserve(contacts_.capacity());
+  events_.reserve(2 * contacts_.capacity());
+  return first;
+}
+
+Eigen::Vector3d CollisionWorld::sensor_position(SensorId id) const {
+  return eig(impl_->sensors.at(id)->object.getWorldTransform().getOrigin());
+}
+
+void CollisionWorld::update_human(int human, const BodyState& state) {
+  for (std::size_t i = 0; i < sensors_.size(); ++i) {
+    if (sensors_[i].human != human) continue;
+    const SensorDef& d = sensors_[i].def;
+    btTransform t = btTransform::getIdentity();
+    t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
+    impl_->sensors[i]->object.setWorldTransform(t);
+  }
+  for (std::size_t i = 0; i < attachments_.size(); ++i) {
+    const Attachment& a = attachments_[i];
+    if (!a.active || a.human != human) continue;
+    const btTransform t = bt(state.world_from_joint[a.joint] * a.joint_from_object);
+    impl_->objects[i]->exact.setWorldTransform(t);
+    impl_->objects[i]->proxy.setWorldTransform(t);
+    impl_->world.updateSingleAabb(&impl_->objects[i]->exact);
+  }
+}
+
+void CollisionWorld::attach(ObjectId object, int human, JointId joint, const BodyState& state) {
+  Attachment& a = attachments_.at(object);
+  Impl::Body& b = *impl_->objects[object];
+  if (a.active) detach(object);
+  a = {true, human, joint, state.world_from_joint[joint].inverse() * eig(b.exact.getWorldTransform())};
+  // Re-file the object: sensors still feel it, and its proxy meets the rest.
+  impl_->world.removeCollisionObject(&b.exact);
+  b.exact.setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  b.exact.setActivationState(DISABLE_DEACTIVATION);
+  impl_->world.addCollisionObject(&b.exact, kHeldExact, kSensor);
+  b.proxy.setWorldTransform(b.exact.getWorldTransform());
+  b.proxy.setActivationState(DISABLE_DEACTIVATION);
+  impl_->world.addCollisionObject(&b.proxy, kHeldProxy, kObject);
+}
+
+void CollisionWorld::detach(ObjectId object) {
+  Attachment& a = attachments_.at(object);
+  if (!a.active) return;
+  Impl::Body& b = *impl_->objects[object];
+  impl_->world.removeCollisionObject(&b.proxy);
+  impl_->world.removeCollisionObject(&b.exact);
+  b.exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  b.exact.setActivationState(ISLAND_SLEEPING);
+  impl_->world.addCollisionObject(&b.exact, kObject, kSensor | kHeldProxy);
+  a = Attachment{};
+}
+
+bool CollisionWorld::is_attached(ObjectId object) const { return attachments_.at(object).active; }
+
+void CollisionWorld::detect() {
+  std::swap(previous_, contacts_);
+  contacts_.clear();
+  events_.clear();
+  object_contacts_.clear();
+
+  btDispatcher& dispatcher = impl_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
+  impl_->world.performDiscreteCollisionDetection();
+
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const auto* a = static_cast<const btCollisionObject*>(manifold->getBody0());
+    const auto* b = static_cast<const btCollisionObject*>(manifold->getBody1());
+    // Deepest point with distance <= 0.
+    int deepest = -1;
+    btScalar best = 0;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btScalar d = manifold->getContactPoint(p).getDistance();
+      if (d <= 0 && (deepest < 0 || d < best)) {
+        deepest = p;
+        best = d;
+      }
+    }
+    if (deepest < 0) continue;
+    const btManifoldPoint& cp = manifold->getContactPoint(deepest);
+    const double depth = -double(best);
+    const ContactState state = depth > tolerance_ ? ContactState::Collide : ContactState::Contact;
+    // normalWorldOnB points out of B towards A.
+    const bool sensor_is_a = a->getUserIndex() == kRoleSensor;
+    const bool sensor_is_b = b->getUserIndex() == kRoleSensor;
+    if (sensor_is_a || sensor_is_b) {
+      const btCollisionObject* sensor = sensor_is_a ? a : b;
+      const btCollisionObject* object = sensor_is_a ? b : a;
+      const Eigen::Vector3d into = sensor_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+      const Eigen::Vector3d point = sensor_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+      contacts_.push_back({sensor->getUserIndex2(), object->getUserIndex2(), state, point, into.normalized(), depth});
+    } else {
+      const bool held_is_a = a->getUserIndex() == kRoleProxy;
+      const btCollisionObject* held = held_is_a ? a : b;
+      const btCollisionObject* other = held_is_a ? b : a;
+      const Eigen::Vector3d into = held_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+      const Eigen::Vector3d point = held_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+      object_contacts_.push_back({held->getUserIndex2(), other->getUserIndex2(), state, point, into.normalized(), depth});
+    }
+  }
+  auto by_pair = [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); };
+  std::sort(contacts_.begin(), contacts_.end(), by_pair);
+  std::sort(object_contacts_.begin(), object_contacts_.end(),
+            [](const auto& x, const auto& y) { return std::tie(x.held, x.other) < std::tie(y.held, y.other); });
+
+  // Events: merge the sorted lists of the previous and this pass.
+  auto emit = [&](SensorId s, ObjectId o, ContactState before, ContactState after) {
+    using K = ContactEventKind;
+    if (before == ContactState::NotCollide && after != ContactState::NotCollide) events_.push_back({K::ContactBegin, s, o});
+    if (before != ContactState::Collide && after == ContactState::Collide) events_.push_back({K::CollideBegin, s, o});
+    if (before == ContactState::Collide && after != ContactState::Collide) events_.push_back({K::CollideEnd, s, o});
+    if (before != ContactState::NotCollide && after == ContactState::NotCollide) events_.push_back({K::ContactEnd, s, o});
+  };
+  std::size_t i = 0, j = 0;
+  while (i < previous_.size() || j < contacts_.size()) {
+    if (j == contacts_.size() || (i < previous_.size() && by_pair(previous_[i], contacts_[j]))) {
+      emit(previous_[i].sensor, previous_[i].object, previous_[i].state, ContactState::NotCollide);
+      ++i;
+    } else if (i == previous_.size() || by_pair(contacts_[j], previous_[i])) {
+      emit(contacts_[j].sensor, contacts_[j].object, ContactState::NotCollide, contacts_[j].state);
+      ++j;
+    } else {
+      emit(contacts_[j].sensor, contacts_[j].object, previous_[i].state, contacts_[j].state);
+      ++i;
+      ++j;
+    }
+  }
+  for (SensorSlot& s : sensors_) s.state = ContactState::NotCollide;
+  for (const SensorContact& c : contacts_) sensors_[c.sensor].state = std::max(sensors_[c.sensor].state, c.state);
+}
+
+namespace {
+
+// Collects the deepest point per object for one sensor (contactTest).
+struct DeepestPerObject : btCollisionWorld::ContactResultCallback {
+  const btCollisionObject* sensor;
+  SensorId sensor_id;
+  double tolerance;
+  std::vector<SensorContact>* out;
+  std::size_t first;  // this sensor's entries start here in *out
+
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                           const btCollisionObjectWrapper* w1, int, int) override {
+    if (cp.getDistance() > 0) return 0;
+    const bool sensor_is_a = w0->getCollisionObject() == sensor;
+    const btCollisionObject* object = sensor_is_a ? w1->getCollisionObject() : w0->getCollisionObject();
+    if (object->getUserIndex() != kRoleObject) return 0;
+    const double depth = -double(cp.getDistance());
+    const ContactState state = depth > tolerance ? ContactState::Collide : ContactState::Contact;
+    const Eigen::Vector3d into = sensor_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+    const Eigen::Vector3d point = sensor_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+    const ObjectId id = object->getUserIndex2();
+    for (std::size_t k = first; k < out->size(); ++k) {
+      SensorContact& c = (*out)[k];
+      if (c.object != id) continue;
+      if (depth > c.depth) c = {sensor_id, id, state, point, into.normalized(), depth};
+      return 0;
+    }
+    out->push_back({sensor_id, id, state, point, into.normalized(), depth});
+    return 0;
+  }
+};
+
+}  // namespace
+
+void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state, std::vector<SensorContact>& out) const {
+  out.clear();
+  for (SensorId id : ids) {
+    btCollisionObject& object = impl_->sensors.at(id)->object;
+    const SensorDef& d = sensors_[id].def;
+    const btTransform saved = object.getWorldTransform();
+    btTransform t = btTransform::getIdentity();
+    t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
+    object.setWorldTransform(t);
+    DeepestPerObject callback;
+    callback.m_collisionFilterGroup = kSensor;
+    callback.m_collisionFilterMask = kObject | kHeldExact;
+    callback.sensor = &object;
+    callback.sensor_id = id;
+    callback.tolerance = tolerance_;
+    callback.out = &out;
+    callback.first = out.size();
+    impl_->world.contactTest(&object, callback);
+    object.setWorldTransform(saved);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); });
+}
+
+}  // namespace prehend

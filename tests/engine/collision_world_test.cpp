@@ -1,0 +1,313 @@
+#include "prehend/engine/collision_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "prehend/engine/anthropometry.h"
+#include "prehend/engine/primitive_fit.h"
+
+namespace prehend {
+namespace {
+
+using Eigen::Vector3d;
+
+// A closed cylinder mesh about +Y: radius r, height h, n segments.
+std::shared_ptr<const TriangleMesh> cylinder_mesh(double r, double h, int n) {
+  auto m = std::make_shared<TriangleMesh>();
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * EIGEN_PI * i / n;
+    m->vertices.emplace_back(r * std::cos(a), -h / 2, r * std::sin(a));
+    m->vertices.emplace_back(r * std::cos(a), h / 2, r * std::sin(a));
+  }
+  const int bottom = static_cast<int>(m->vertices.size());
+  m->vertices.emplace_back(0, -h / 2, 0);
+  m->vertices.emplace_back(0, h / 2, 0);
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 * i, b = 2 * ((i + 1) % n);
+    m->triangles.push_back({a, a + 1, b + 1});
+    m->triangles.push_back({a, b + 1, b});
+    m->triangles.push_back({bottom, a, b});
+    m->triangles.push_back({bottom + 1, b + 1, a + 1});
+  }
+  return m;
+}
+
+Scene one_object(const Shape& shape, const Vector3d& at = Vector3d::Zero()) {
+  Scene s;
+  SceneObject o;
+  o.name = "thing";
+  o.shape = shape;
+  o.world_from_object.translation() = at;
+  s.objects.push_back(o);
+  return s;
+}
+
+// A sensor at a free-standing "joint": one-joint body state holding its pose.
+struct LoneSensor {
+  BodyDef def;
+  Body body;
+  BodyState state;
+  explicit LoneSensor()
+      : def([] {
+          BodyDef d;
+          JointDef j;
+          j.name = "root";
+          d.joints.push_back(j);
+          return d;
+        }()),
+        body(Body::build(def)),
+        state(body) {}
+  void place(const Vector3d& p) {
+    state.world_from_body = Eigen::Isometry3d::Identity();
+    state.world_from_body.translation() = p;
+    forward_kinematics(body, state);
+  }
+};
+
+// Moves a sensor of radius r along -dir towards `surface` and finds the
+// centre distances from the surface at which it enters CONTACT and COLLIDE.
+struct Crossings {
+  double contact = NAN, collide = NAN;
+  Vector3d normal = Vector3d::Zero();
+  double depth_at_end = NAN;
+};
+
+Crossings sweep(const Scene& scene, const Vector3d& surface, const Vector3d& dir, double r) {
+  const double t = scene.tolerance;
+  CollisionWorld world(scene);
+  LoneSensor s;
+  const SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Fingertip, 1, 'r'};
+  world.add_sensors(0, std::span(&def, 1));
+  Crossings out;
+  const double step = 2e-5;  // 0.02 mm
+  for (double d = r + 0.002; d > r - t - 0.002; d -= step) {
+    s.place(surface + d * dir);
+    world.update_human(0, s.state);
+    world.detect();
+    const ContactState st = world.sensor_state(0);
+    if (st != ContactState::NotCollide && std::isnan(out.contact)) {
+      out.contact = d;
+      out.normal = world.contacts()[0].normal;
+    }
+    if (st == ContactState::Collide && std::isnan(out.collide)) out.collide = d;
+    if (!world.contacts().empty()) out.depth_at_end = world.contacts()[0].depth - (r - d);
+  }
+  return out;
+}
+
+void expect_crossings(const Crossings& c, double r, double t, const Vector3d& into) {
+  EXPECT_NEAR(c.contact, r, 1e-4);      // touching: centre one radius from the surface
+  EXPECT_NEAR(c.collide, r - t, 1e-4);  // deeper than the tolerance
+  EXPECT_GT(c.normal.dot(into), 0.999) << c.normal.transpose();
+  EXPECT_NEAR(c.depth_at_end, 0.0, 1e-4);  // reported depth = how far the sphere is in
+}
+
+TEST(SensorContactStates, BoxFace) {
+  const Scene s = one_object(Primitive::box(Vector3d(0.2, 0.1, 0.3)), Vector3d(0.5, 0.8, 0.2));
+  // Approach the +X face.
+  expect_crossings(sweep(s, Vector3d(0.6, 0.8, 0.2), Vector3d::UnitX(), 0.009), 0.009, s.tolerance, -Vector3d::UnitX());
+  // And the top face, off-centre.
+  expect_crossings(sweep(s, Vector3d(0.55, 0.85, 0.25), Vector3d::UnitY(), 0.006), 0.006, s.tolerance,
+                   -Vector3d::UnitY());
+}
+
+TEST(SensorContactStates, CylinderSide) {
+  const Scene s = one_object(Primitive::cylinder(0.035, 0.12));
+  const Vector3d out = Vector3d(1, 0, 1).normalized();
+  expect_crossings(sweep(s, 0.035 * out + Vector3d(0, 0.02, 0), out, 0.008), 0.008, s.tolerance, -out);
+}
+
+TEST(SensorContactStates, Sphere) {
+  const Scene s = one_object(Primitive::sphere(0.035), Vector3d(0, 1, 0));
+  const Vector3d out = Vector3d(0.3, 1, -0.2).normalized();
+  expect_crossings(sweep(s, Vector3d(0, 1, 0) + 0.035 * out, out, 0.01), 0.01, s.tolerance, -out);
+}
+
+TEST(SensorContactStates, TriangleMesh) {
+  // 256 segments: the flat facets lie within 0.01 mm of the true circle.
+  Scene s = one_object(cylinder_mesh(0.035, 0.12, 256));
+  const Vector3d out = Vector3d(1, 0, 0);
+  expect_crossings(sweep(s, 0.035 * out, out, 0.008), 0.008, s.tolerance, -out);
+  // The same with a 5 mm tolerance set on the scene.
+  s.tolerance = 0.005;
+  expect_crossings(sweep(s, 0.035 * out, out, 0.008), 0.008, 0.005, -out);
+}
+
+TEST(SensorContactStates, ManyTrianglesGiveOneContactPerObject) {
+  const Scene s = one_object(cylinder_mesh(0.035, 0.12, 128));
+  CollisionWorld world(s);
+  LoneSensor probe;
+  const SensorDef def{"probe", 0, Vector3d::Zero(), 0.01, SensorKind::Segment, 2, 'r'};
+  world.add_sensors(0, std::span(&def, 1));
+  probe.place(Vector3d(0.035 + 0.009, 0.0, 0.0));  // overlaps several facets
+  world.update_human(0, probe.state);
+  world.detect();
+  ASSERT_EQ(world.contacts().size(), 1u);
+  EXPECT_EQ(world.contacts()[0].state, ContactState::Contact);
+  EXPECT_NEAR(world.contacts()[0].depth, 0.001, 2e-4);
+  EXPECT_NEAR(world.contacts()[0].point.x(), 0.035, 2e-4);
+}
+
+class HandInScene : public ::testing::Test {
+ protected:
+  HandInScene() : body_(make_body()), state_(body_) {
+    forward_kinematics(body_, state_);
+    layout_ = hand_sensor_layout(body_, 'r');
+  }
+  // World centre of sensor k at the current state.
+  Vector3d centre(int k) const { return state_.world_from_joint[layout_[k].joint] * layout_[k].joint_point; }
+  Body body_;
+  BodyState state_;
+  std::vector<SensorDef> layout_;
+};
+
+TEST_F(HandInScene, TwentyOneSensorsSizedToTheHand) {
+  ASSERT_EQ(layout_.size(), 21u);
+  int segments = 0, tips = 0, palms = 0;
+  for (const SensorDef& s : layout_) {
+    EXPECT_GT(s.radius, 0.003) << s.name;
+    EXPECT_LT(s.radius, 0.02) << s.name;
+    segments += s.kind == SensorKind::Segment;
+    tips += s.kind == SensorKind::Fingertip;
+    palms += s.kind == SensorKind::Palm;
+  }
+  EXPECT_EQ(segments, 15);
+  EXPECT_EQ(tips, 5);
+  EXPECT_EQ(palms, 1);
+  // The index fingertip sensor touches the end of the distal phalanx.
+  const Chain& index = body_.chain("r_index");
+  const SensorDef& tip = layout_[7];
+  EXPECT_EQ(tip.name, "r_fingertip_2");
+  EXPECT_NEAR((tip.joint_point - index.tip_point).norm(), tip.radius, 1e-12);
+  // A larger hand gets larger sensors.
+  const Body big = make_body({1.75, 0.22, 0.10});
+  EXPECT_GT(hand_sensor_layout(big, 'r')[1].radius, layout_[1].radius);
+}
+
+TEST_F(HandInScene, EventsComeSortedAndRepeatExactly) {
+  // Two boxes, the hand's fingertips pushed into both in steps.
+  Scene scene;
+  for (int i = 0; i < 2; ++i) {
+    SceneObject o;
+    o.name = i ? "right_box" : "left_box";
+    o.shape = Primitive::box(Vector3d(0.2, 0.05, 0.2));
+    scene.objects.push_back(o);
+  }
+  const double tip_y = centre(7).y();
+  scene.objects[0].world_from_object.translation() = Vector3d(centre(7).x(), tip_y - 0.035, 0.1);
+  scene.objects[1].world_from_object.translation() = Vector3d(centre(7).x(), tip_y - 0.035, -0.1);
+  auto run = [&] {
+    CollisionWorld world(scene);
+    world.add_sensors(0, layout_);
+    std::vector<std::tuple<int, int, int, int>> log;  // tick, kind, sensor, object
+    BodyState s = state_;
+    for (int tick = 0; tick < 40; ++tick) {
+      s.world_from_body.translation() = Vector3d(0, -0.001 * tick, 0);  // lower the whole body 1 mm a tick
+      forward_kinematics(body_, s);
+      world.update_human(0, s);
+      world.detect();
+      for (std::size_t k = 1; k < world.contacts().size(); ++k) {
+        const auto& a = world.contacts()[k - 1];
+        const auto& b = world.contacts()[k];
+        EXPECT_TRUE(std::tie(a.sensor, a.object) < std::tie(b.sensor, b.object));
+      }
+      for (const ContactEvent& e : world.events())
+        log.emplace_back(tick, static_cast<int>(e.kind), e.sensor, e.object);
+    }
+    return log;
+  };
+  const auto first = run();
+  EXPECT_FALSE(first.empty());
+  bool saw_collide = false;
+  for (const auto& [tick, kind, sensor, object] : first)
+    saw_collide = saw_collide || kind == static_cast<int>(ContactEventKind::CollideBegin);
+  EXPECT_TRUE(saw_collide);
+  EXPECT_EQ(first, run());
+}
+
+TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
+  Scene scene;
+  SceneObject table;
+  table.name = "table";
+  table.support = true;
+  table.shape = Primitive::box(Vector3d(1.0, 0.04, 1.0));
+  SceneObject ball;
+  ball.name = "ball";
+  ball.shape = Primitive::sphere(0.035);
+  const JointId wrist = body_.joint("r_radiocarpal");
+  const Vector3d palm = state_.world_from_joint[wrist] * layout_[20].joint_point;
+  ball.world_from_object.translation() = palm + Vector3d(0.013 + 0.035, 0, 0);  // against the palm
+  table.world_from_object.translation() = Vector3d(0, ball.world_from_object.translation().y() - 0.035 - 0.02 - 0.05, 0);
+  scene.objects = {table, ball};
+  CollisionWorld world(scene);
+  world.add_sensors(0, layout_);
+  world.attach(world.object_id("ball"), 0, wrist, state_);
+  EXPECT_TRUE(world.is_attached(1));
+  BodyState s = state_;
+  int touched_at = -1;
+  for (int tick = 0; tick < 80 && touched_at < 0; ++tick) {
+    s.world_from_body.translation() = Vector3d(0, -0.001 * tick, 0);
+    forward_kinematics(body_, s);
+    world.update_human(0, s);
+    world.detect();
+    // The ball keeps its place relative to the wrist.
+    const Eigen::Isometry3d expected = s.world_from_joint[wrist] * state_.world_from_joint[wrist].inverse() *
+                                       scene.objects[1].world_from_object;
+    EXPECT_TRUE(world.object_pose(1).isApprox(expected, 1e-5));
+    if (!world.object_contacts().empty()) touched_at = tick;
+  }
+  // The gap to the table was 50 mm: contact shows up within a tick of it.
+  EXPECT_NEAR(touched_at, 50, 1);
+  ASSERT_FALSE(world.object_contacts().empty());
+  const ObjectContact& c = world.object_contacts()[0];
+  EXPECT_EQ(c.held, 1);
+  EXPECT_EQ(c.other, 0);
+  EXPECT_GT(c.normal.dot(-Vector3d::UnitY()), 0.99);  // into the table: down
+  world.detach(1);
+  EXPECT_FALSE(world.is_attached(1));
+  world.detect();
+  EXPECT_TRUE(world.object_contacts().empty());
+}
+
+TEST_F(HandInScene, QueryAnswersForAnotherPoseWithoutChangingTheWorld) {
+  const Scene scene = one_object(Primitive::box(Vector3d(0.1, 0.1, 0.1)), centre(7) + Vector3d(0.05 + 0.02, 0, 0));
+  CollisionWorld world(scene);
+  const SensorId first = world.add_sensors(0, layout_);
+  world.update_human(0, state_);
+  world.detect();
+  EXPECT_TRUE(world.contacts().empty());
+  // Flex the index MCP: the fingertip swings towards the box at +X.
+  BodyState bent = state_;
+  const Chain& index = body_.chain("r_index");
+  bent.q[body_.dof("r_metacarpophalangeal_2.flexion")] = 0.5;
+  update_subtree(body_, index.joints.front(), bent);
+  std::vector<SensorContact> answer;
+  const std::vector<SensorId> ids{first + 5, first + 6, first + 7};  // index segments and tip
+  world.query(ids, bent, answer);
+  ASSERT_FALSE(answer.empty());
+  EXPECT_EQ(answer.back().sensor, first + 7);
+  EXPECT_EQ(answer.back().state, ContactState::Collide);
+  // The world still says what the last pass said.
+  EXPECT_TRUE(world.contacts().empty());
+  EXPECT_EQ(world.sensor_state(first + 7), ContactState::NotCollide);
+  world.detect();
+  EXPECT_TRUE(world.contacts().empty());
+}
+
+TEST(PrimitiveFit, PicksTheShapeOfTheMesh) {
+  const auto cyl = cylinder_mesh(0.03, 0.15, 64);
+  const PrimitiveFit fit = fit_primitive(*cyl);
+  EXPECT_EQ(fit.best.primitive.kind, PrimitiveKind::Cylinder);
+  EXPECT_NEAR(fit.best.primitive.radius, 0.03, 1e-6);
+  EXPECT_NEAR(fit.best.primitive.half_height, 0.075, 1e-6);
+  EXPECT_NEAR(std::abs(fit.best.mesh_from_primitive.linear().col(1).y()), 1.0, 1e-9);  // axis along Y
+  EXPECT_LT(fit.best.error, 5e-4);
+  ASSERT_EQ(fit.candidates.size(), 5u);
+  for (const auto& c : fit.candidates) EXPECT_GE(c.error, fit.best.error);
+  // A flat, wide cylinder (a coin) is still a cylinder.
+  EXPECT_EQ(fit_primitive(*cylinder_mesh(0.012, 0.002, 64)).best.primitive.kind, PrimitiveKind::Cylinder);
+}
+
+}  // namespace
+}  // namespace prehend
