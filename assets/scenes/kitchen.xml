@@ -15,7 +15,7 @@
   </object>
 
   <object name="glass" mass="250g" friction="0.5">
-    <pose position="-0.18 0.90 0.36"/>
+    <pose position="-0.18 0.90 0.30"/>
     <mesh file="../objects/glass.obj"/>
     <part name="body"><pose position="0 60mm 0"/><cylinder radius="33.5mm" height="120mm"/></part>
   </object>

@@ -140,13 +140,13 @@ Body Body::build(const BodyDef& def) {
 }
 
 std::optional<JointId> Body::find_joint(std::string_view name) const {
-  auto it = joint_index_.find(std::string(name));
+  auto it = joint_index_.find(name);
   if (it == joint_index_.end()) return std::nullopt;
   return it->second;
 }
 
 std::optional<DofId> Body::find_dof(std::string_view name) const {
-  auto it = dof_index_.find(std::string(name));
+  auto it = dof_index_.find(name);
   if (it == dof_index_.end()) return std::nullopt;
   return it->second;
 }

@@ -10,3 +10,10 @@ target_link_libraries(ik_bench PRIVATE prehend::engine benchmark::benchmark PkgC
 # are read from a full run: see docs/performance.md).
 add_test(NAME bench.ik_smoke COMMAND ik_bench --targets=200 --benchmark_min_time=0.01)
 set_tests_properties(bench.ik_smoke PROPERTIES PASS_REGULAR_EXPRESSION "prehend/KDL speed ratio")
+
+# One collision pass, two hands against the kitchen scene.
+add_executable(collision_bench collision_bench.cpp)
+target_link_libraries(collision_bench PRIVATE prehend::plans benchmark::benchmark)
+target_compile_definitions(collision_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.collision_smoke COMMAND collision_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.collision_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_CollisionPass_TwoHands")

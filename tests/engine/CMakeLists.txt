@@ -10,3 +10,8 @@ add_executable(engine_tests
 target_link_libraries(engine_tests PRIVATE prehend::engine GTest::gtest_main)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(engine_allocation_tests allocation_test.cpp)
+target_link_libraries(engine_allocation_tests PRIVATE prehend::engine GTest::gtest_main)
+target_compile_definitions(engine_allocation_tests PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(engine_allocation_tests DISCOVERY_TIMEOUT 30)

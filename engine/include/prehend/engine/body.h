@@ -185,8 +185,13 @@ class Body {
   std::vector<DofData> dofs_;
   std::vector<Coupling> couplings_;
   std::vector<Chain> chains_;
-  std::unordered_map<std::string, JointId> joint_index_;
-  std::unordered_map<std::string, DofId> dof_index_;
+  // Transparent hashing: look-ups by string_view do not build a std::string.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, JointId, NameHash, std::equal_to<>> joint_index_;
+  std::unordered_map<std::string, DofId, NameHash, std::equal_to<>> dof_index_;
 };
 
 }  // namespace prehend

@@ -1,0 +1,146 @@
+// One collision pass for two hands (42 sensors) against the kitchen scene
+// (counter, a 2,432-triangle glass, mug, bottle, pen, ball, coin). The right
+// hand's palm rests on the glass and its fingers close over 240 ticks (2 s at
+// 120 Hz), each finger stopping where one of its sensors first touches the
+// glass (as the grasp's motor programs will); the left hand hangs. Each pass
+// moves both hands' sensors and runs detect(). The peer in the same run is the plain approach: one
+// btCollisionWorld::contactTest per sensor (Prehend's query() path), which the
+// toolchain probe measured at about 77 us for 40 spheres.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <vector>
+
+#include "prehend/engine/anthropometry.h"
+#include "prehend/engine/arm_ik.h"
+#include "prehend/engine/collision_world.h"
+#include "prehend/plans/scene_file.h"
+
+namespace {
+
+using namespace prehend;
+
+struct Kitchen {
+  Scene scene = load_scene(PREHEND_SOURCE_DIR "/assets/scenes/kitchen.xml");
+  Body body = make_body(scene.find_human("alice")->measurements);
+  std::vector<BodyState> poses;
+  CollisionWorld world{scene};
+  std::vector<SensorId> all;
+
+  Kitchen() {
+    BodyState state(body);
+    state.world_from_body = scene.find_human("alice")->world_from_body;
+    forward_kinematics(body, state);
+    const auto right = hand_sensor_layout(body, 'r'), left = hand_sensor_layout(body, 'l');
+    world.add_sensors(0, right);
+    world.add_sensors(0, left);
+    for (int i = 0; i < world.sensor_count(); ++i) all.push_back(i);
+    // Palm on the glass: the tool is the palm surface point, fingers pointing
+    // forward and 30 deg down (level fingers would need more radial deviation
+    // than the wrist has, with the forearm sloping down to the counter).
+    const SensorDef& palm = right.back();
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.translation() = palm.joint_point + Eigen::Vector3d(palm.radius, 0, 0);
+    const ArmIk ik(body, body.chain("r_arm"), tool);
+    const SceneObject& glass = *scene.find_object("glass");
+    const Eigen::Vector3d axis = glass.world_from_object * glass.find_part("body")->object_from_part.translation();
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.translation() = axis - Eigen::Vector3d(glass.find_part("body")->primitive.radius, 0, 0);
+    target.linear() = Eigen::AngleAxisd(-EIGEN_PI / 3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const IkResult r = ik.solve(state, target, state.q);
+    if (!r.converged()) std::fprintf(stderr, "warning: palm placement %s\n", r.describe().c_str());
+    std::vector<bool> stopped(6, false);
+    std::vector<SensorContact> touching;
+    for (int tick = 0; tick < 240; ++tick) {
+      const double k = tick / 239.0;
+      BodyState next = state;
+      for (int f = 1; f <= 5; ++f) {
+        if (stopped[f]) continue;
+        const std::string n = std::to_string(f);
+        if (f == 1) {
+          next.q[body.dof("r_carpometacarpal_1.flexion")] = k * 0.6;
+          next.q[body.dof("r_carpometacarpal_1.abduction")] = k * 0.5;
+        } else {
+          next.q[body.dof("r_metacarpophalangeal_" + n + ".flexion")] = k * 1.2;
+          next.q[body.dof("r_carpal_proximal_interphalangeal_" + n + ".flexion")] = k * 1.2;
+        }
+      }
+      body.constrain(next.q);
+      forward_kinematics(body, next);
+      for (int f = 1; f <= 5; ++f) {
+        if (stopped[f]) continue;
+        std::vector<SensorId> finger;
+        for (int i = 0; i < 21; ++i)
+          if (right[i].finger == f) finger.push_back(i);
+        world.query(finger, next, touching);
+        if (!touching.empty()) {
+          stopped[f] = true;  // keep this finger where it was
+          if (std::getenv("PREHEND_BENCH_VERBOSE")) std::fprintf(stderr, "finger %d stops at tick %d\n", f, tick);
+          for (DofId d : body.chain(finger_chain_names('r')[f - 1]).dofs) next.q[d] = state.q[d];
+        }
+      }
+      forward_kinematics(body, next);
+      state = next;
+      poses.push_back(state);
+    }
+  }
+};
+
+Kitchen& kitchen() {
+  static Kitchen k;
+  return k;
+}
+
+void report_percentiles(benchmark::State& st, std::vector<double>& us) {
+  std::sort(us.begin(), us.end());
+  st.counters["median_us"] = us[us.size() / 2];
+  st.counters["p99_us"] = us[us.size() * 99 / 100];
+}
+
+void BM_CollisionPass_TwoHands(benchmark::State& st) {
+  Kitchen& k = kitchen();
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  std::size_t tick = 0, contacts = 0;
+  for (auto _ : st) {
+    const BodyState& pose = k.poses[tick++ % k.poses.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    k.world.update_human(0, pose);
+    k.world.detect();
+    const auto t1 = std::chrono::steady_clock::now();
+    contacts += k.world.contacts().size();
+    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  st.counters["contacts_per_pass"] = double(contacts) / double(tick);
+  report_percentiles(st, us);
+}
+
+void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
+  Kitchen& k = kitchen();
+  std::vector<SensorContact> out;
+  out.reserve(1024);
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  std::size_t tick = 0;
+  for (auto _ : st) {
+    const BodyState& pose = k.poses[tick++ % k.poses.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    k.world.query(k.all, pose, out);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(out.data());
+    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  report_percentiles(st, us);
+}
+
+BENCHMARK(BM_CollisionPass_TwoHands)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionPass_ContactTestPerSensor)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
