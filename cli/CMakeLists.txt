@@ -6,7 +6,9 @@ add_executable(prehend
   body_command.cpp
   ik_command.cpp
   scene_command.cpp
+  plan_command.cpp
   cli_support.cpp
 )
 target_link_libraries(prehend PRIVATE prehend::plans nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_definitions(prehend PRIVATE PREHEND_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(prehend PRIVATE PREHEND_VERSION="${PROJECT_VERSION}"
+                                           PREHEND_SOURCE_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/plans/schema")

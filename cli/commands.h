@@ -14,5 +14,7 @@ using Action = std::function<int()>;
 Action add_body_command(CLI::App& app);
 Action add_ik_command(CLI::App& app);
 Action add_scene_command(CLI::App& app);
+/// validate, run and schema: one action for the three.
+Action add_plan_commands(CLI::App& app);
 
 }  // namespace prehend::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const prehend::cli::Action body = prehend::cli::add_body_command(app);
   const prehend::cli::Action ik = prehend::cli::add_ik_command(app);
   const prehend::cli::Action scene = prehend::cli::add_scene_command(app);
+  const prehend::cli::Action plans = prehend::cli::add_plan_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -28,7 +29,11 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("body")) return body();
     if (app.got_subcommand("ik")) return ik();
     if (app.got_subcommand("scene")) return scene();
+    if (app.got_subcommand("validate") || app.got_subcommand("run") || app.got_subcommand("schema")) return plans();
   } catch (const prehend::InputError& e) {
+    std::cerr << "prehend: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {
     std::cerr << "prehend: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

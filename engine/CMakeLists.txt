@@ -21,6 +21,7 @@ add_library(prehend_engine
   src/scene.cpp
   src/hand_sensors.cpp
   src/collision_world.cpp
+  src/recording.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,5 +1,8 @@
 add_library(prehend_motor
   src/dof_merge.cpp
+  src/motor_program.cpp
+  src/motor_control.cpp
+  src/programs.cpp
 )
 add_library(prehend::motor ALIAS prehend_motor)
 target_include_directories(prehend_motor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,112 @@
+#pragma once
+// Behaviours (paper 000 §5.2) are goal-directed: reach a pose, close the hand
+// with a grasp type, lift, place, release... A behaviour starts motor
+// programs, reacts to their ends and to contacts, and finishes with an
+// Outcome (success, or a failure kind with its reason). Lifecycle as in
+// BehaviorTree.CPP: start() once, update() every tick while running, halt()
+// from outside; a behaviour releases the programs it owns when it ends,
+// except those it hands to its hand (the hold of a grasp).
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "prehend/behaviors/outcome.h"
+#include "prehend/engine/collision_world.h"
+#include "prehend/engine/scene.h"
+#include "prehend/motor/motor_control.h"
+
+namespace prehend {
+
+/// A contact of a finished grasp, for the report.
+struct GraspContact {
+  std::string sensor;   ///< e.g. "r_carpal_distal_phalanx_2"
+  std::string segment;  ///< the segment carrying it
+  int finger;           ///< 0 palm, 1 thumb ... 5 little
+  SensorContact contact;
+};
+
+struct GraspRecord {
+  char side;
+  std::string object, part, type, choice_reason;
+  double time;
+  std::vector<GraspContact> contacts;
+  std::vector<int> active_fingers, touching_fingers;
+};
+
+/// One hand of an actor, and what it holds.
+struct Hand {
+  char side = 'r';
+  const Chain* arm = nullptr;
+  std::array<const Chain*, 5> fingers{};  ///< thumb first
+  SensorId first_sensor = 0;              ///< its 21 sensors are consecutive (hand_sensors.h order)
+  std::optional<ObjectId> held;
+  ProgramId hold = -1;                    ///< keeps the fingers closed while holding
+  std::string held_part, grasp_type;
+};
+
+/// A virtual human as the behaviours see it.
+struct Actor {
+  std::string name;
+  int index = 0;
+  const Body* body = nullptr;
+  BodyState* state = nullptr;
+  MotorControl* motor = nullptr;
+  Hand right, left;
+  std::vector<GraspRecord> grasps;
+
+  Hand& hand(char side) { return side == 'l' ? left : right; }
+  /// The hand's sensors: ids first_sensor .. first_sensor + 20.
+  std::vector<SensorId> sensors(const Hand& hand) const;
+};
+
+struct BehaviorContext {
+  const Scene& scene;
+  CollisionWorld& world;
+  Actor& actor;
+  double time;  ///< s, start of this tick
+  double dt;    ///< s
+  MotorContext motor() const { return {*actor.body, *actor.state, world, time, dt}; }
+};
+
+enum class BehaviorStatus { Idle, Running, Done };
+
+class Behavior {
+ public:
+  explicit Behavior(std::string type) : type_(std::move(type)) {}
+  virtual ~Behavior();
+  Behavior(const Behavior&) = delete;
+  Behavior& operator=(const Behavior&) = delete;
+
+  const std::string& type() const { return type_; }
+  BehaviorStatus status() const { return status_; }
+  const Outcome& outcome() const { return outcome_; }
+  double start_time() const { return start_time_; }
+  double end_time() const { return end_time_; }
+
+  void start(BehaviorContext& ctx);
+  void update(BehaviorContext& ctx);
+  void halt(BehaviorContext& ctx, const std::string& reason);
+
+ protected:
+  virtual void on_start(BehaviorContext& ctx) = 0;
+  virtual void on_update(BehaviorContext& ctx) = 0;
+  void succeed(BehaviorContext& ctx);
+  void fail(BehaviorContext& ctx, OutcomeKind kind, const std::string& reason);
+  /// Starts a program owned by this behaviour (released when it ends).
+  ProgramId run(BehaviorContext& ctx, std::unique_ptr<MotorProgram> program);
+  /// Hands an owned program over (it is no longer released at the end).
+  void hand_over(ProgramId id);
+
+ private:
+  void end(BehaviorContext& ctx);
+  std::string type_;
+  BehaviorStatus status_ = BehaviorStatus::Idle;
+  Outcome outcome_;
+  double start_time_ = 0.0, end_time_ = 0.0;
+  std::vector<ProgramId> owned_;
+};
+
+}  // namespace prehend

@@ -1,0 +1,139 @@
+#pragma once
+// The behaviours a plan composes. Each starts motor programs and finishes
+// with an outcome; see behavior.h for the lifecycle.
+
+#include <Eigen/Geometry>
+
+#include <string>
+
+#include "prehend/behaviors/behavior.h"
+#include "prehend/behaviors/grasp_frames.h"
+#include "prehend/behaviors/grasp_types.h"
+
+namespace prehend {
+
+/// Moves the hand to a grasp pose on a part: first to a pre-grasp pose
+/// `approach_distance` back along the approach direction, then in, along one
+/// minimum-jerk profile (a bell-shaped hand speed), while the fingers open
+/// wider than the part (widest at two thirds of the reach) and then to the
+/// grasp type's pre-shape. Fails with "cannot reach" and the IK residual.
+class ReachBehavior : public Behavior {
+ public:
+  struct Params {
+    std::string object, part;  ///< part empty: the object's first part
+    char side = 'r';
+    std::string type = "cylindrical";
+    double duration = 1.2;           ///< s
+    double approach_distance = 0.08;  ///< m
+  };
+  explicit ReachBehavior(Params p) : Behavior("reach"), p_(std::move(p)) {}
+  /// The pose chosen (after start).
+  const GraspTarget& target() const { return target_; }
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  GraspTarget target_;
+  ProgramId reach_ = -1;
+};
+
+/// Closes the grasp type's fingers along their paths until they touch; on
+/// success the object is attached to the hand and the fingers are held.
+class GraspBehavior : public Behavior {
+ public:
+  struct Params {
+    std::string object, part;
+    char side = 'r';
+    std::string type = "cylindrical";
+    double duration = 0.8;  ///< s for a finger's whole closing path
+  };
+  explicit GraspBehavior(Params p) : Behavior("grasp"), p_(std::move(p)) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ObjectId object_ = -1;
+  std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
+};
+
+/// Carries the held object by an offset (lift: straight up), keeping the
+/// hand's orientation.
+class CarryBehavior : public Behavior {
+ public:
+  struct Params {
+    char side = 'r';
+    Eigen::Vector3d offset = Eigen::Vector3d(0, 0.1, 0);  ///< m, world
+    double duration = 1.0;
+  };
+  CarryBehavior(std::string type, Params p) : Behavior(std::move(type)), p_(std::move(p)) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ProgramId move_ = -1;
+};
+
+/// Opens the hand and lets go of the held object (it stays where it is).
+class ReleaseBehavior : public Behavior {
+ public:
+  struct Params {
+    char side = 'r';
+    double duration = 0.5;
+  };
+  explicit ReleaseBehavior(Params p) : Behavior("release"), p_(p) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ProgramId open_ = -1;
+};
+
+/// Lowers the held object until it touches a support, then releases it.
+class PlaceBehavior : public Behavior {
+ public:
+  struct Params {
+    char side = 'r';
+    double duration = 1.2;   ///< s for the descent
+    double max_drop = 0.3;   ///< m
+  };
+  explicit PlaceBehavior(Params p) : Behavior("place"), p_(p) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ProgramId lower_ = -1, open_ = -1;
+  ObjectId held_ = -1;
+};
+
+/// Back to the rest posture of the arm and hand.
+class RetractBehavior : public Behavior {
+ public:
+  struct Params {
+    char side = 'r';
+    double duration = 1.2;
+  };
+  explicit RetractBehavior(Params p) : Behavior("retract"), p_(p) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ProgramId move_ = -1;
+};
+
+class WaitBehavior : public Behavior {
+ public:
+  explicit WaitBehavior(double duration) : Behavior("wait"), duration_(duration) {}
+
+ private:
+  void on_start(BehaviorContext&) override {}
+  void on_update(BehaviorContext& ctx) override;
+  double duration_;
+};
+
+}  // namespace prehend

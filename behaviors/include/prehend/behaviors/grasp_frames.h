@@ -1,0 +1,35 @@
+#pragma once
+// Where the hand goes to grasp a part (paper 001 §4.3): the hand's reference
+// frame (on the palm surface: palm normal, thumb direction) is put on the
+// part's primitive, facing it from one of a few directions around the
+// primitive's axis. Candidates come ordered by how natural they are for this
+// hand (from the shoulder's side, palm towards the body's midline, from above
+// for lying parts); the reach behaviour takes the first the arm can reach.
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+#include "prehend/behaviors/behavior.h"
+#include "prehend/behaviors/grasp_types.h"
+
+namespace prehend {
+
+struct GraspTarget {
+  Eigen::Isometry3d wrist_from_tool;   ///< the hand's reference frame on the wrist segment
+  Eigen::Isometry3d world_from_tool;   ///< where it goes
+  Eigen::Vector3d approach;            ///< unit, world: the direction the palm moves in
+  std::string description;             ///< "palm facing (0.80, 0.00, 0.60), thumb tilted -25 deg"
+};
+
+/// The hand's reference frame on its wrist segment: the palm surface point
+/// under the palm sensor, axes as the wrist's (at rest: fingers -Y, palm +X
+/// for the right hand and -X for the left, thumb +Z).
+Eigen::Isometry3d palm_frame(const Body& body, char side);
+
+/// Candidate grasp poses for a part, most natural first.
+std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
+                                          const SceneObject& object, const GraspPart& part, const GraspType& type);
+
+}  // namespace prehend

@@ -1,0 +1,34 @@
+#pragma once
+// Grasp types the behaviours can execute: which fingers close, their
+// pre-shapes and closing paths (paper 002 §3.3: from open to clenched), and
+// how the hand's reference frame sits on the part's primitive (paper 001
+// §4.3). This is the starting set (a medium wrap, usable on cylinders,
+// spheres and boxes); the full taxonomy, shared with grasp analysis, comes
+// with the grasp-knowledge work.
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace prehend {
+
+struct GraspType {
+  std::string name;
+  std::string description;
+  std::vector<int> active_fingers;  ///< 1 thumb ... 5 little
+  bool palm = false;                ///< the palm touches the object
+  /// Finger postures in degrees, per finger (thumb first), in the chain's DOF
+  /// order: thumb CMC flexion, CMC abduction, MCP flexion, IP flexion; fingers
+  /// MCP flexion, MCP abduction, PIP flexion, DIP flexion (coupled).
+  std::array<std::vector<double>, 5> wide;      ///< widest aperture, at 2/3 of the reach
+  std::array<std::vector<double>, 5> preshape;  ///< at the end of the reach
+  std::array<std::vector<double>, 5> closed;    ///< end of each finger's closing path
+  double palm_clearance = 0.003;  ///< m between the palm and the part's surface at the end of the reach
+};
+
+/// Throws InputError naming the known types when `name` is unknown.
+const GraspType& find_grasp_type(std::string_view name);
+std::vector<std::string> grasp_type_names();
+
+}  // namespace prehend

@@ -1,0 +1,118 @@
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+
+#include "hand_support.h"
+#include "prehend/behaviors/behaviors.h"
+#include "prehend/motor/programs.h"
+
+namespace prehend {
+namespace {
+
+// The wrist's current world pose.
+Eigen::Isometry3d wrist_pose(const BehaviorContext& ctx, const Hand& hand) {
+  return ctx.actor.state->world_from_joint[hand.arm->tip];
+}
+
+// Opens the hand: stops the hold, lets go of the object, fingers to the
+// grasp type's pre-shape.
+ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::function<ProgramId(std::unique_ptr<MotorProgram>)>& run) {
+  if (hand.hold >= 0) ctx.actor.motor->release(hand.hold, "released");
+  hand.hold = -1;
+  if (hand.held) ctx.world.detach(*hand.held);
+  hand.held.reset();
+  const GraspType& type = find_grasp_type(hand.grasp_type.empty() ? "cylindrical" : hand.grasp_type);
+  return run(MoveJointsProgram::to("open hand", detail::finger_dofs(hand), detail::posture(type.preshape), duration));
+}
+
+}  // namespace
+
+void CarryBehavior::on_start(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, std::string(p_.side == 'l' ? "left" : "right") + " hand holds nothing");
+  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
+  goal.translation() += p_.offset;
+  move_ = run(ctx, std::make_unique<ReachProgram>(type() + " " + ctx.world.object_name(*hand.held), *ctx.actor.body,
+                                                  *hand.arm, Eigen::Isometry3d::Identity(),
+                                                  std::vector<Eigen::Isometry3d>{goal}, p_.duration));
+}
+
+void CarryBehavior::on_update(BehaviorContext& ctx) {
+  const MotorProgram* move = ctx.actor.motor->program(move_);
+  if (!move) return;
+  if (move->status() == ProgramStatus::ReachedGoal) succeed(ctx);
+  else if (move->status() == ProgramStatus::Stopped) fail(ctx, OutcomeKind::CannotReach, move->reason());
+}
+
+void ReleaseBehavior::on_start(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, "nothing to release");
+  open_ = let_go(ctx, hand, p_.duration, [&](auto program) { return run(ctx, std::move(program)); });
+}
+
+void ReleaseBehavior::on_update(BehaviorContext& ctx) {
+  if (!ctx.actor.motor->program(open_)->running()) succeed(ctx);
+}
+
+void PlaceBehavior::on_start(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, "nothing to place");
+  held_ = *hand.held;
+  // Aim a little below the highest support under the object, so that the
+  // minimum-jerk descent is slow when it touches.
+  const Eigen::Isometry3d pose = ctx.world.object_pose(held_);
+  const SceneObject& held = ctx.scene.objects[held_];
+  double bottom = 1e9;
+  const Eigen::AlignedBox3d local = held.local_bounds();
+  for (int c = 0; c < 8; ++c)
+    bottom = std::min(bottom, (pose * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).y());
+  double top = -1e9;
+  for (const SceneObject& o : ctx.scene.objects) {
+    if (!o.support) continue;
+    const Eigen::AlignedBox3d b = o.local_bounds();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d p = o.world_from_object * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+      if (p.y() <= bottom + 1e-3) top = std::max(top, p.y());
+    }
+  }
+  const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.01) : p_.max_drop;
+  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
+  goal.translation().y() -= drop;
+  lower_ = run(ctx, std::make_unique<ReachProgram>("lower " + held.name, *ctx.actor.body, *hand.arm,
+                                                   Eigen::Isometry3d::Identity(), std::vector<Eigen::Isometry3d>{goal},
+                                                   p_.duration));
+}
+
+void PlaceBehavior::on_update(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (open_ >= 0) {
+    if (!ctx.actor.motor->program(open_)->running()) succeed(ctx);
+    return;
+  }
+  bool on_support = false;
+  for (const ObjectContact& c : ctx.world.object_contacts())
+    on_support = on_support || (c.held == held_ && ctx.scene.objects[c.other].support);
+  MotorProgram* lower = ctx.actor.motor->program(lower_);
+  if (on_support) {
+    lower->halt("touched the support");
+    open_ = let_go(ctx, hand, 0.5, [&](auto program) { return run(ctx, std::move(program)); });
+    return;
+  }
+  if (lower->status() == ProgramStatus::Stopped) return fail(ctx, OutcomeKind::CannotReach, lower->reason());
+  if (lower->status() == ProgramStatus::ReachedGoal)
+    fail(ctx, OutcomeKind::ObjectNotHeld, "no support under '" + ctx.scene.objects[held_].name + "' within reach");
+}
+
+void RetractBehavior::on_start(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  std::vector<DofId> dofs = hand.arm->dofs;
+  if (!hand.held)
+    for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
+  move_ = run(ctx, MoveJointsProgram::to("retract", dofs, std::vector<double>(dofs.size(), 0.0), p_.duration));
+}
+
+void RetractBehavior::on_update(BehaviorContext& ctx) {
+  if (!ctx.actor.motor->program(move_)->running()) succeed(ctx);
+}
+
+}  // namespace prehend

@@ -1,0 +1,73 @@
+#include <algorithm>
+
+#include "hand_support.h"
+#include "prehend/behaviors/behaviors.h"
+#include "prehend/motor/programs.h"
+
+namespace prehend {
+
+void GraspBehavior::on_start(BehaviorContext& ctx) {
+  const SceneObject* object = ctx.scene.find_object(p_.object);
+  if (!object) return fail(ctx, OutcomeKind::ClosedOnNothing, "no object '" + p_.object + "' in the scene");
+  object_ = ctx.world.object_id(p_.object);
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
+  const GraspType& type = find_grasp_type(p_.type);
+  const Body& body = *ctx.actor.body;
+  for (int f : type.active_fingers) {
+    const Chain& chain = *hand.fingers[f - 1];
+    // The finger's sensors (hand_sensors.h order): three segments, then the tip.
+    std::vector<std::pair<SensorId, int>> sensors;
+    const SensorId first = hand.first_sensor + 4 * (f - 1);
+    for (int k = 0; k < 3; ++k) sensors.emplace_back(first + k, k);
+    sensors.emplace_back(first + 3, 2);
+    std::vector<double> closed;
+    for (double deg : type.closed[f - 1]) closed.push_back(deg * detail::kDeg);
+    fingers_.emplace_back(f, run(ctx, std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed,
+                                                                           sensors, p_.duration)));
+  }
+}
+
+void GraspBehavior::on_update(BehaviorContext& ctx) {
+  for (const auto& [f, id] : fingers_)
+    if (ctx.actor.motor->program(id)->running()) return;
+  // Every finger has stopped: which ones touch the object?
+  Hand& hand = ctx.actor.hand(p_.side);
+  GraspRecord record;
+  record.side = p_.side;
+  record.object = p_.object;
+  record.part = p_.part;
+  record.type = p_.type;
+  record.time = ctx.time;
+  for (const SensorContact& c : ctx.world.contacts()) {
+    if (c.object != object_ || c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
+    const SensorDef& def = ctx.world.sensor(c.sensor);
+    record.contacts.push_back({def.name, ctx.actor.body->segment_name(def.joint), def.finger, c});
+    if (def.finger > 0 && std::find(record.touching_fingers.begin(), record.touching_fingers.end(), def.finger) ==
+                              record.touching_fingers.end())
+      record.touching_fingers.push_back(def.finger);
+  }
+  std::sort(record.touching_fingers.begin(), record.touching_fingers.end());
+  for (const auto& [f, id] : fingers_) record.active_fingers.push_back(f);
+  const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });
+  const bool thumb = std::count(record.touching_fingers.begin(), record.touching_fingers.end(), 1) > 0;
+  const int fingers = static_cast<int>(record.touching_fingers.size()) - (thumb ? 1 : 0);
+  // Held when the thumb or the palm opposes at least two touching fingers.
+  if (!((thumb || palm) && fingers >= 2)) {
+    ctx.actor.grasps.push_back(record);
+    return fail(ctx, OutcomeKind::ClosedOnNothing,
+                "the hand closed with " + std::to_string(record.touching_fingers.size()) + " finger(s)" +
+                    (palm ? " and the palm" : "") + " on '" + p_.object + "': not enough to hold it");
+  }
+  const JointId wrist = ctx.actor.body->joint(std::string(1, p_.side) + "_radiocarpal");
+  ctx.world.attach(object_, ctx.actor.index, wrist, *ctx.actor.state);
+  hand.held = object_;
+  hand.held_part = p_.part;
+  hand.grasp_type = p_.type;
+  hand.hold = ctx.actor.motor->start(std::make_unique<HoldProgram>("hold " + p_.object, detail::finger_dofs(hand)),
+                                     ctx.motor());
+  ctx.actor.grasps.push_back(record);
+  succeed(ctx);
+}
+
+}  // namespace prehend

@@ -1,0 +1,54 @@
+#pragma once
+// The motor-control core (paper 000 §5.2): owns the running motor programs,
+// asks each for its DOF targets every tick and merges them (DofMerge: the
+// highest priority wins, ties go to the latest started; then limits and
+// couplings). Programs that have ended stay readable until released, so the
+// behaviour that started one can see how it ended.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+#include "prehend/motor/dof_merge.h"
+#include "prehend/motor/motor_program.h"
+
+namespace prehend {
+
+using ProgramId = int;
+
+class MotorControl {
+ public:
+  explicit MotorControl(const Body& body);
+
+  /// Starts the program (calls its start()) and returns its id.
+  ProgramId start(std::unique_ptr<MotorProgram> program, const MotorContext& ctx);
+  /// Null once released.
+  MotorProgram* program(ProgramId id);
+  const MotorProgram* program(ProgramId id) const;
+  /// Halts it if running and forgets it.
+  void release(ProgramId id, const std::string& reason = "released");
+
+  /// Every running program writes its targets; the merged, constrained pose
+  /// is written to q. DOFs no program claims keep their value.
+  void compute(const MotorContext& ctx, Eigen::Ref<Eigen::VectorXd> q);
+  /// After the collision pass: running programs sense their contacts.
+  void sense(const MotorContext& ctx);
+
+  int running_count() const;
+  /// The program that won each DOF in the last compute(), or -1.
+  std::span<const int> winners() const { return merge_.winners(); }
+
+ private:
+  struct Slot {
+    std::unique_ptr<MotorProgram> program;
+    std::uint64_t start_order;
+  };
+  std::vector<Slot> slots_;  // index = ProgramId; empty slot when released
+  std::uint64_t next_order_ = 0;
+  DofMerge merge_;
+  std::vector<DofRequest> requests_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace prehend

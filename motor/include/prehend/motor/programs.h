@@ -1,0 +1,134 @@
+#pragma once
+// The motor programs behaviours start (paper 000 §5.2, paper 001 §4.4,
+// paper 002 §3.3):
+//  - MoveJointsProgram: DOFs through keyframes along minimum-jerk profiles;
+//  - ReachProgram: a tool frame on the hand along a path of poses, one
+//    minimum-jerk (bell-shaped speed) profile over the whole path, arm IK
+//    every tick;
+//  - CloseFingerProgram: one finger along its closing path until its
+//    segments touch, never deeper than the contact tolerance;
+//  - HoldProgram: DOFs kept where they were when it started.
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "prehend/engine/arm_ik.h"
+#include "prehend/motor/motor_program.h"
+
+namespace prehend {
+
+/// Minimum-jerk position profile: 0 at tau <= 0, 1 at tau >= 1 (Flash & Hogan 1985).
+double min_jerk(double tau);
+
+/// Priorities used by the behaviours: a grasp's fingers override a pre-shape.
+namespace priority {
+inline constexpr int kPosture = 0;
+inline constexpr int kHold = 10;
+inline constexpr int kMove = 20;
+inline constexpr int kGrasp = 30;
+}  // namespace priority
+
+class MoveJointsProgram : public MotorProgram {
+ public:
+  struct Keyframe {
+    double time;                  ///< s after the start
+    std::vector<double> values;   ///< rad, one per DOF
+  };
+  /// From the values at start through the keyframes (times increasing).
+  MoveJointsProgram(std::string name, std::vector<DofId> dofs, std::vector<Keyframe> keyframes,
+                    int priority = priority::kMove);
+  /// A single move to `values` over `duration`, or at `max_speed` (rad/s) when duration <= 0.
+  static std::unique_ptr<MoveJointsProgram> to(std::string name, std::vector<DofId> dofs, std::vector<double> values,
+                                               double duration, int priority = priority::kMove,
+                                               double max_speed = 2.0);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+
+ private:
+  std::vector<Keyframe> keys_;
+  std::vector<double> from_;
+  double max_speed_ = 0.0;
+  double t0_ = 0.0;
+};
+
+class ReachProgram : public MotorProgram {
+ public:
+  /// Moves the tool frame (`tip_from_tool` on the last joint of `arm`) from
+  /// where it is through `waypoints` (world poses; the last is the goal) in
+  /// `duration`. Stops with "cannot reach" when IK cannot follow.
+  ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
+               std::vector<Eigen::Isometry3d> waypoints, double duration, int priority = priority::kMove);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+  /// The IK result at the goal (after the last tick) or of the first failure.
+  const IkResult& ik_result() const { return last_; }
+  /// Fraction of the path done, 0..1.
+  double progress() const { return progress_; }
+
+ private:
+  Eigen::Isometry3d pose_at(double s) const;
+  const Chain& arm_;
+  ArmIk ik_;
+  std::vector<Eigen::Isometry3d> path_;  // start pose first
+  std::vector<double> cumulative_;       // arc length (m + weighted rad) to each point
+  double duration_;
+  double t0_ = 0.0;
+  double progress_ = 0.0;
+  IkResult last_;
+  Eigen::VectorXd q_;
+};
+
+class CloseFingerProgram : public MotorProgram {
+ public:
+  /// Closes `finger` from its values at start towards `closed` (one value per
+  /// chain DOF) over `duration`. `sensors` are the finger's sensor ids with
+  /// the chain joint each belongs to (index into finger.joints). When a
+  /// sensor touches anything, the joints up to its segment stop and the
+  /// distal ones go on; a step that would put a sensor deeper than the
+  /// tolerance is shortened by bisection (paper 001 §4.3 dichotomy), so no
+  /// segment ends inside an object deeper than the tolerance.
+  CloseFingerProgram(std::string name, const Body& body, const Chain& finger, std::vector<double> closed,
+                     std::vector<std::pair<SensorId, int>> sensors, double duration, int priority = priority::kGrasp);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+  void sense(const MotorContext& ctx) override;
+  /// True when one of its sensors touched something.
+  bool touched() const { return touched_; }
+  /// Objects its sensors touch (after the last pass).
+  const std::vector<ObjectId>& touching() const { return touching_; }
+
+ private:
+  void pose_at(const std::vector<double>& c, std::span<double> out) const;
+  bool collides(const MotorContext& ctx, std::span<const double> values);
+  double next_full(std::size_t joint, double step) const;
+
+  const Body& body_;
+  const Chain& finger_;
+  std::vector<int> joint_of_;    // chain joint index of each DOF
+  std::vector<double> open_, closed_;
+  std::vector<std::pair<SensorId, int>> sensors_;
+  std::vector<SensorId> sensor_ids_;
+  double duration_;
+  std::vector<double> c_, next_;  // closing parameter per chain joint, 0..1
+  std::vector<bool> frozen_;     // per chain joint
+  bool touched_ = false;
+  std::vector<ObjectId> touching_;
+  BodyState scratch_;
+  std::vector<SensorContact> query_;
+  std::vector<double> trial_;
+};
+
+class HoldProgram : public MotorProgram {
+ public:
+  HoldProgram(std::string name, std::vector<DofId> dofs, int priority = priority::kHold);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+
+ private:
+  std::vector<double> values_;
+};
+
+}  // namespace prehend

@@ -1,0 +1,236 @@
+#include "prehend/motor/programs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace prehend {
+
+double min_jerk(double tau) {
+  if (tau <= 0.0) return 0.0;
+  if (tau >= 1.0) return 1.0;
+  return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+}
+
+// ---------------------------------------------------------------- MoveJoints
+
+MoveJointsProgram::MoveJointsProgram(std::string name, std::vector<DofId> dofs, std::vector<Keyframe> keyframes,
+                                     int priority)
+    : MotorProgram(std::move(name), std::move(dofs), priority), keys_(std::move(keyframes)) {}
+
+std::unique_ptr<MoveJointsProgram> MoveJointsProgram::to(std::string name, std::vector<DofId> dofs,
+                                                         std::vector<double> values, double duration, int priority,
+                                                         double max_speed) {
+  auto p = std::make_unique<MoveJointsProgram>(std::move(name), std::move(dofs),
+                                               std::vector<Keyframe>{{duration, std::move(values)}}, priority);
+  if (duration <= 0.0) p->max_speed_ = max_speed;
+  return p;
+}
+
+void MoveJointsProgram::start(const MotorContext& ctx) {
+  t0_ = ctx.time;
+  from_.resize(dofs_.size());
+  for (std::size_t k = 0; k < dofs_.size(); ++k) from_[k] = ctx.state.q[dofs_[k]];
+  if (max_speed_ > 0.0 && keys_.size() == 1) {
+    // Minimum jerk peaks at 1.875 x the mean speed: size the duration so the
+    // peak stays within max_speed.
+    double largest = 0.0;
+    for (std::size_t k = 0; k < dofs_.size(); ++k) largest = std::max(largest, std::abs(keys_[0].values[k] - from_[k]));
+    keys_[0].time = std::max(0.05, 1.875 * largest / max_speed_);
+  }
+}
+
+void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> targets) {
+  const double t = ctx.time + ctx.dt - t0_;
+  const std::vector<double>* prev = &from_;
+  double t_prev = 0.0;
+  for (const Keyframe& key : keys_) {
+    if (t < key.time) {
+      const double s = min_jerk((t - t_prev) / std::max(key.time - t_prev, 1e-9));
+      for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = (*prev)[k] + s * (key.values[k] - (*prev)[k]);
+      return;
+    }
+    prev = &key.values;
+    t_prev = key.time;
+  }
+  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = keys_.back().values[k];
+  finish();
+}
+
+// --------------------------------------------------------------------- Reach
+
+ReachProgram::ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
+                           std::vector<Eigen::Isometry3d> waypoints, double duration, int priority)
+    : MotorProgram(std::move(name), arm.dofs, priority),
+      arm_(arm),
+      ik_(body, arm, tip_from_tool),
+      path_(std::move(waypoints)),
+      duration_(std::max(duration, 1e-3)) {}
+
+void ReachProgram::start(const MotorContext& ctx) {
+  t0_ = ctx.time;
+  q_ = ctx.state.q;
+  path_.insert(path_.begin(), ik_.tool_pose(ctx.state, q_));
+  // Arc length over the path, rotations weighted as 0.1 m per rad.
+  cumulative_.assign(1, 0.0);
+  for (std::size_t i = 1; i < path_.size(); ++i) {
+    const PoseError e = pose_error(path_[i - 1], path_[i]);
+    cumulative_.push_back(cumulative_.back() + e.position + 0.1 * e.orientation);
+  }
+  // Can the goal be reached at all? Decide now, not at the end of the move.
+  Eigen::VectorXd q = q_;
+  last_ = ik_.solve(ctx.state, path_.back(), q);
+  if (!last_.converged()) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "cannot reach (residual %.3f m, %.1f deg)", last_.position_error,
+                  last_.orientation_error * 180.0 / 3.14159265358979);
+    stop_with(buf);
+  }
+}
+
+Eigen::Isometry3d ReachProgram::pose_at(double s) const {
+  const double total = cumulative_.back();
+  if (total <= 0.0) return path_.back();
+  const double want = s * total;
+  std::size_t i = 1;
+  while (i + 1 < path_.size() && cumulative_[i] < want) ++i;
+  const double span = cumulative_[i] - cumulative_[i - 1];
+  const double u = span > 0.0 ? std::clamp((want - cumulative_[i - 1]) / span, 0.0, 1.0) : 1.0;
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = (1.0 - u) * path_[i - 1].translation() + u * path_[i].translation();
+  const Eigen::Quaterniond a(path_[i - 1].linear()), b(path_[i].linear());
+  out.linear() = a.slerp(u, b).toRotationMatrix();
+  return out;
+}
+
+void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
+  const double tau = (ctx.time + ctx.dt - t0_) / duration_;
+  progress_ = min_jerk(tau);
+  // Track the path from the current posture: one attempt, no restarts, so
+  // the arm never jumps between IK branches mid-move.
+  IkOptions track;
+  track.max_attempts = 1;
+  q_ = ctx.state.q;
+  last_ = ik_.solve(ctx.state, pose_at(progress_), q_, track);
+  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
+  if (tau >= 1.0) {
+    if (last_.converged()) finish();
+    else stop_with("cannot reach: " + last_.describe());
+  }
+}
+
+// --------------------------------------------------------------- CloseFinger
+
+CloseFingerProgram::CloseFingerProgram(std::string name, const Body& body, const Chain& finger,
+                                       std::vector<double> closed, std::vector<std::pair<SensorId, int>> sensors,
+                                       double duration, int priority)
+    : MotorProgram(std::move(name), finger.dofs, priority),
+      body_(body),
+      finger_(finger),
+      closed_(std::move(closed)),
+      sensors_(std::move(sensors)),
+      duration_(std::max(duration, 1e-3)),
+      scratch_(body) {
+  for (const auto& s : sensors_) sensor_ids_.push_back(s.first);
+  for (DofId d : dofs_) {
+    const auto it = std::find(finger_.joints.begin(), finger_.joints.end(), body.dof_joint(d));
+    joint_of_.push_back(static_cast<int>(it - finger_.joints.begin()));
+  }
+  query_.reserve(64);
+}
+
+void CloseFingerProgram::start(const MotorContext& ctx) {
+  open_.resize(dofs_.size());
+  for (std::size_t k = 0; k < dofs_.size(); ++k) open_[k] = ctx.state.q[dofs_[k]];
+  c_.assign(finger_.joints.size(), 0.0);
+  frozen_.assign(finger_.joints.size(), false);
+  trial_.resize(dofs_.size());
+  scratch_ = ctx.state;
+  sense(ctx);  // already touching?
+}
+
+void CloseFingerProgram::pose_at(const std::vector<double>& c, std::span<double> out) const {
+  for (std::size_t i = 0; i < dofs_.size(); ++i) out[i] = open_[i] + c[joint_of_[i]] * (closed_[i] - open_[i]);
+}
+
+bool CloseFingerProgram::collides(const MotorContext& ctx, std::span<const double> values) {
+  scratch_.q = ctx.state.q;
+  scratch_.world_from_body = ctx.state.world_from_body;
+  for (std::size_t i = 0; i < dofs_.size(); ++i) scratch_.q[dofs_[i]] = values[i];
+  body_.constrain(scratch_.q);
+  const JointId base = finger_.joints.front();
+  scratch_.world_from_joint[body_.parent(base)] = ctx.state.world_from_joint[body_.parent(base)];
+  update_subtree(body_, base, scratch_);
+  ctx.world.query(sensor_ids_, scratch_, query_);
+  for (const SensorContact& c : query_)
+    if (c.state == ContactState::Collide) return true;
+  return false;
+}
+
+void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targets) {
+  const double step = ctx.dt / duration_;
+  std::vector<double>& next = next_;
+  next = c_;
+  bool moving = false;
+  for (std::size_t j = 0; j < c_.size(); ++j)
+    if (!frozen_[j] && c_[j] < 1.0) {
+      next[j] = std::min(1.0, c_[j] + step);
+      moving = true;
+    }
+  if (!moving) {
+    pose_at(c_, targets);
+    finish();
+    return;
+  }
+  pose_at(next, trial_);
+  if (collides(ctx, trial_)) {
+    // Dichotomy (paper 001 §4.3): the largest part of the step that keeps
+    // every sensor within the tolerance.
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 10; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      for (std::size_t j = 0; j < c_.size(); ++j) next[j] = c_[j] + mid * (std::max(next_full(j, step), c_[j]) - c_[j]);
+      pose_at(next, trial_);
+      (collides(ctx, trial_) ? hi : lo) = mid;
+    }
+    for (std::size_t j = 0; j < c_.size(); ++j) next[j] = c_[j] + lo * (next_full(j, step) - c_[j]);
+    // What remains would go too deep: the moving joints stop here.
+    for (std::size_t j = 0; j < c_.size(); ++j)
+      if (!frozen_[j] && c_[j] < 1.0) frozen_[j] = true;
+  }
+  c_ = next;
+  pose_at(c_, targets);
+}
+
+double CloseFingerProgram::next_full(std::size_t j, double step) const {
+  return (!frozen_[j] && c_[j] < 1.0) ? std::min(1.0, c_[j] + step) : c_[j];
+}
+
+void CloseFingerProgram::sense(const MotorContext& ctx) {
+  touching_.clear();
+  for (const SensorContact& c : ctx.world.contacts()) {
+    for (const auto& [sensor, joint] : sensors_) {
+      if (c.sensor != sensor) continue;
+      touched_ = true;
+      if (std::find(touching_.begin(), touching_.end(), c.object) == touching_.end()) touching_.push_back(c.object);
+      // The touching segment and everything proximal to it stop.
+      for (int j = 0; j <= joint; ++j) frozen_[j] = true;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------- Hold
+
+HoldProgram::HoldProgram(std::string name, std::vector<DofId> dofs, int priority)
+    : MotorProgram(std::move(name), std::move(dofs), priority) {}
+
+void HoldProgram::start(const MotorContext& ctx) {
+  values_.resize(dofs_.size());
+  for (std::size_t k = 0; k < dofs_.size(); ++k) values_[k] = ctx.state.q[dofs_[k]];
+}
+
+void HoldProgram::update(const MotorContext&, std::span<double> targets) {
+  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = values_[k];
+}
+
+}  // namespace prehend

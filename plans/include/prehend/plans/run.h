@@ -1,0 +1,55 @@
+#pragma once
+// Carrying out a plan: the simulation tick (docs/architecture.md) in one
+// place, run_plan(). A fixed step; nothing reads the wall clock except the
+// optional phase profile.
+
+#include <string>
+#include <vector>
+
+#include "prehend/behaviors/behavior.h"
+#include "prehend/engine/body.h"
+#include "prehend/engine/recording.h"
+#include "prehend/plans/plan.h"
+
+namespace prehend {
+
+struct BehaviorReport {
+  std::string path;  ///< "plan/take[glass]/reach"
+  std::string type;
+  SourceLocation where;
+  bool started = false;
+  double start = 0.0, end = 0.0;  ///< s
+  Outcome outcome;
+  std::string note;               ///< automatic choices
+};
+
+/// Wall-clock seconds spent in each phase of the tick, summed over the run.
+struct TickProfile {
+  double plan = 0, motor = 0, kinematics = 0, collision = 0, record = 0;
+  long ticks = 0;
+};
+
+struct RunResult {
+  Body body;
+  Recording recording;
+  std::vector<BehaviorReport> behaviors;  ///< every behaviour of the plan, in plan order
+  std::vector<GraspRecord> grasps;
+  bool success = false;
+  bool timed_out = false;
+  double simulated_time = 0.0;
+  std::string failure;  ///< "take_glass.xml:7: plan/take[glass]/reach: cannot reach (...)"
+  TickProfile profile;
+};
+
+struct RunOptions {
+  bool record = true;    ///< keep a frame per tick
+  bool profile = false;  ///< time the phases
+};
+
+RunResult run_plan(const Plan& plan, const RunOptions& options = {});
+
+/// report.json (stable key order) and the human-readable summary.
+std::string report_json(const Plan& plan, const RunResult& result);
+std::string report_summary(const Plan& plan, const RunResult& result);
+
+}  // namespace prehend

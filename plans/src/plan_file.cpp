@@ -1,0 +1,333 @@
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "prehend/behaviors/grasp_types.h"
+#include "prehend/plans/plan.h"
+#include "prehend/plans/scene_file.h"
+#include "xml_reader.h"
+
+namespace prehend {
+namespace {
+
+using tinyxml2::XMLElement;
+
+const std::vector<BehaviorSpec>& registry() {
+  using K = ParamKind;
+  const ParamSpec object{"object", K::Object, true, "", "the scene object to act on"};
+  const ParamSpec part{"part", K::Part, false, "", "its graspable part (default: its first part)"};
+  const ParamSpec hand{"hand", K::Hand, false, "auto",
+                       "right, left or auto (the object's side for reach, grasp and take; else the hand used last)"};
+  const ParamSpec type{"type", K::GraspType, false, "auto", "grasp type, or auto"};
+  auto duration = [](const char* value, const char* what) {
+    return ParamSpec{"duration", K::Duration, false, value, what};
+  };
+  static const std::vector<BehaviorSpec> r{
+      {"take", "reach for the part, grasp it and lift it: \"take the glass on the table\"",
+       {object, part, hand, type, {"height", K::Length, false, "10cm", "how high to lift it"},
+        duration("1.2s", "of the reach")}},
+      {"reach", "move the hand to a grasp pose on the part, opening it wider than the part on the way",
+       {object, part, hand, type, duration("1.2s", "of the reach"),
+        {"approach", K::Length, false, "8cm", "distance of the pre-grasp pose along the approach"}}},
+      {"grasp", "close the grasp type's fingers until they touch; then the object is held",
+       {object, part, hand, type, duration("0.8s", "of a finger's whole closing path")}},
+      {"lift", "raise the held object", {hand, {"height", K::Length, false, "10cm", "how high"}, duration("1s", "")}},
+      {"move", "carry the held object by an offset",
+       {hand, {"offset", K::Vector, true, "", "x y z in the world (lengths)"}, duration("1.5s", "")}},
+      {"place", "lower the held object onto the support under it and let go", {hand, duration("1.2s", "of the descent")}},
+      {"release", "open the hand and let go of the held object", {hand, duration("0.5s", "")}},
+      {"retract", "bring the arm and hand back to the rest posture", {hand, duration("1.2s", "")}},
+      {"wait", "do nothing for a while", {{"duration", K::Duration, true, "", "how long"}}},
+  };
+  return r;
+}
+
+const BehaviorSpec* find_spec(std::string_view element) {
+  for (const BehaviorSpec& s : registry())
+    if (s.element == element) return &s;
+  return nullptr;
+}
+
+std::string known_elements() {
+  std::string list = "sequence, parallel";
+  for (const BehaviorSpec& s : registry()) list += ", " + s.element;
+  return list;
+}
+
+class PlanParser {
+ public:
+  PlanParser(std::string file, std::string base_dir) : r_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  Plan parse(std::string_view text) {
+    tinyxml2::XMLDocument doc;
+    r_.parse(doc, text);
+    const XMLElement* root = doc.RootElement();
+    if (!root) throw InputError(SourceLocation{r_.file(), 1}, "the document has no root element");
+    if (std::string_view(root->Name()) != "plan")
+      r_.fail(*root, std::string("expected <plan> as the root element, got <") + root->Name() + ">");
+    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit"});
+    const std::string version = r_.required_text(*root, "version");
+    if (version != std::to_string(kPlanFormatVersion))
+      r_.fail(*root, "unsupported plan version '" + version + "' (this program reads version " +
+                         std::to_string(kPlanFormatVersion) + ")");
+    Plan plan;
+    plan.file = r_.file();
+    plan.name = r_.text(*root, "name").value_or("");
+    plan.time_limit = r_.positive(*root, "time_limit", Quantity::Duration).value_or(60.0);
+    const std::string scene_file = r_.required_text(*root, "scene");
+    const std::string scene_path = (std::filesystem::path(base_dir_) / scene_file).lexically_normal().string();
+    if (!std::filesystem::is_regular_file(scene_path)) r_.fail(*root, "scene file '" + scene_path + "' not found");
+    plan.scene = load_scene(scene_path);  // its own errors name its own file and line
+    scene_ = &plan.scene;
+    if (auto h = r_.text(*root, "human")) {
+      if (!plan.scene.find_human(*h)) r_.fail(*root, "no human '" + *h + "' in scene '" + scene_path + "'");
+      plan.human = *h;
+    } else {
+      if (plan.scene.humans.empty()) r_.fail(*root, "scene '" + scene_path + "' has no human to carry out the plan");
+      plan.human = plan.scene.humans.front().name;
+    }
+    human_ = plan.scene.find_human(plan.human);
+    plan.root.kind = PlanNode::Kind::Sequence;
+    plan.root.element = "plan";
+    plan.root.label = "plan";
+    plan.root.where = r_.at(*root);
+    children(*root, plan.root);
+    if (plan.root.children.empty()) r_.fail(*root, "the plan has no behaviours");
+    return plan;
+  }
+
+ private:
+  void children(const XMLElement& e, PlanNode& parent) {
+    for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) parent.children.push_back(node(*c));
+  }
+
+  PlanNode node(const XMLElement& e) {
+    PlanNode n;
+    n.where = r_.at(e);
+    n.element = e.Name();
+    if (n.element == "sequence" || n.element == "parallel") {
+      r_.check_attributes(e, {"start"});
+      n.kind = n.element == "sequence" ? PlanNode::Kind::Sequence : PlanNode::Kind::Parallel;
+      n.label = n.element;
+      n.start_delay = start(e);
+      children(e, n);
+      if (n.children.empty()) r_.fail(e, "<" + n.element + "> is empty");
+      return n;
+    }
+    const BehaviorSpec* spec = find_spec(n.element);
+    if (!spec) r_.fail(e, "unknown element <" + n.element + "> (allowed: " + known_elements() + ")");
+    if (e.FirstChildElement()) r_.fail(*e.FirstChildElement(), "<" + n.element + "> takes no child elements");
+    n.kind = PlanNode::Kind::Behavior;
+    std::vector<std::string_view> allowed{"start"};
+    for (const ParamSpec& p : spec->params) allowed.push_back(p.name);
+    for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+      if (std::find(allowed.begin(), allowed.end(), std::string_view(a->Name())) != allowed.end()) continue;
+      std::string list;
+      for (std::string_view name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
+      r_.fail(e, "unknown attribute '" + std::string(a->Name()) + "' on <" + n.element + "> (allowed: " + list + ")");
+    }
+    n.start_delay = start(e);
+    for (const ParamSpec& p : spec->params) n.params[p.name] = value(e, p);
+    meaning(e, n);
+    n.label = n.element + (n.params.count("object") ? "[" + n.params.at("object").text + "]" : "");
+    if (n.element == "take") expand_take(n);
+    return n;
+  }
+
+  double start(const XMLElement& e) const {
+    const auto v = r_.quantity(e, "start", Quantity::Duration);
+    if (v && *v < 0.0) r_.fail(e, "attribute 'start' must not be negative");
+    return v.value_or(0.0);
+  }
+
+  ParamValue value(const XMLElement& e, const ParamSpec& p) const {
+    ParamValue v;
+    const auto text = r_.text(e, p.name.c_str());
+    if (!text && p.required) r_.fail(e, "<" + std::string(e.Name()) + "> needs the attribute '" + p.name + "'");
+    v.text = text.value_or(p.default_value);
+    if (v.text.empty() && !p.required && p.default_value.empty()) return v;
+    std::string problem;
+    switch (p.kind) {
+      case ParamKind::Length:
+      case ParamKind::Duration: {
+        const Quantity q = p.kind == ParamKind::Length ? Quantity::Length : Quantity::Duration;
+        const auto x = parse_quantity(v.text, q, &problem);
+        if (!x) r_.fail(e, "attribute '" + p.name + "': " + problem);
+        if (p.kind == ParamKind::Duration && !(*x > 0.0))
+          r_.fail(e, "attribute '" + p.name + "' must be a positive duration, got '" + v.text + "'");
+        v.number = *x;
+        break;
+      }
+      case ParamKind::Vector: {
+        std::istringstream in(v.text);
+        std::vector<std::string> parts;
+        for (std::string s; in >> s;) parts.push_back(s);
+        if (parts.size() != 3) r_.fail(e, "attribute '" + p.name + "' needs three lengths, got '" + v.text + "'");
+        for (int i = 0; i < 3; ++i) {
+          const auto x = parse_quantity(parts[i], Quantity::Length, &problem);
+          if (!x) r_.fail(e, "attribute '" + p.name + "': " + problem);
+          v.vector[i] = *x;
+        }
+        break;
+      }
+      default: break;
+    }
+    return v;
+  }
+
+  // The semantic checks: names that must exist, choices that must be known.
+  void meaning(const XMLElement& e, PlanNode& n) {
+    const SceneObject* object = nullptr;
+    if (n.params.count("object")) {
+      const std::string& name = n.params.at("object").text;
+      object = scene_->find_object(name);
+      if (!object) {
+        std::string list;
+        for (const SceneObject& o : scene_->objects) list += (list.empty() ? "" : ", ") + o.name;
+        r_.fail(e, "no object '" + name + "' in the scene (objects: " + list + ")");
+      }
+    }
+    if (n.params.count("part") && object) {
+      ParamValue& part = n.params.at("part");
+      if (part.text.empty()) {
+        part.text = object->parts.front().name;
+      } else if (!object->find_part(part.text)) {
+        std::string list;
+        for (const GraspPart& p : object->parts) list += (list.empty() ? "" : ", ") + p.name;
+        r_.fail(e, "object '" + object->name + "' has no part '" + part.text + "' (parts: " + list + ")");
+      }
+    }
+    if (n.params.count("hand")) {
+      ParamValue& hand = n.params.at("hand");
+      if (hand.text == "both") r_.fail(e, "hand='both' (two-handed grasps) is not supported yet; use right or left");
+      if (hand.text != "right" && hand.text != "left" && hand.text != "auto")
+        r_.fail(e, "attribute 'hand' must be right, left or auto, got '" + hand.text + "'");
+      if (hand.text == "auto") {
+        if (object) {
+          // The object's side of the body: +X is the body's left.
+          const Eigen::Vector3d local =
+              human_->world_from_body.inverse() * (object->world_from_object * object->parts.front().object_from_part).translation();
+          hand.text = local.x() > 0.15 ? "left" : "right";
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "auto: %s hand ('%s' is %.2f m to the body's %s)", hand.text.c_str(),
+                        object->name.c_str(), std::abs(local.x()), local.x() > 0 ? "left" : "right");
+          n.note = buf;
+        } else {
+          hand.text = last_hand_;
+        }
+      }
+      last_hand_ = hand.text;
+    }
+    if (n.params.count("type")) {
+      ParamValue& type = n.params.at("type");
+      if (type.text == "auto") {
+        type.text = "cylindrical";
+        n.note += std::string(n.note.empty() ? "" : "; ") + "auto: cylindrical grasp (the only type so far)";
+      }
+      try {
+        (void)find_grasp_type(type.text);
+      } catch (const InputError& error) {
+        r_.fail(e, error.problem());
+      }
+    }
+  }
+
+  // take = reach -> grasp -> lift, with the same object, part, hand and type.
+  static void expand_take(PlanNode& n) {
+    n.kind = PlanNode::Kind::Sequence;
+    auto step = [&](const char* element, std::vector<std::pair<std::string, ParamValue>> params) {
+      PlanNode c;
+      c.kind = PlanNode::Kind::Behavior;
+      c.element = element;
+      c.label = element;
+      c.where = n.where;
+      for (auto& [k, v] : params) c.params[k] = v;
+      return c;
+    };
+    const BehaviorSpec& reach = *find_spec("reach");
+    PlanNode r = step("reach", {{"object", n.param("object")}, {"part", n.param("part")}, {"hand", n.param("hand")},
+                                {"type", n.param("type")}, {"duration", n.param("duration")}});
+    for (const ParamSpec& p : reach.params)
+      if (!r.params.count(p.name)) r.params[p.name] = ParamValue{p.default_value, parse_quantity(p.default_value, Quantity::Length).value_or(0), {}};
+    PlanNode g = step("grasp", {{"object", n.param("object")}, {"part", n.param("part")}, {"hand", n.param("hand")},
+                                {"type", n.param("type")}, {"duration", ParamValue{"0.8s", 0.8, {}}}});
+    PlanNode l = step("lift", {{"hand", n.param("hand")}, {"height", n.param("height")}, {"duration", ParamValue{"1s", 1.0, {}}}});
+    n.children = {r, g, l};
+  }
+
+  xml::Reader r_;
+  std::string base_dir_;
+  const Scene* scene_ = nullptr;
+  const SceneHuman* human_ = nullptr;
+  std::string last_hand_ = "right";
+};
+
+const char* xsd_type(ParamKind k) {
+  switch (k) {
+    case ParamKind::Length:
+    case ParamKind::Duration: return "quantity";
+    case ParamKind::Vector: return "vector";
+    case ParamKind::Hand: return "hand";
+    default: return "xs:string";
+  }
+}
+
+}  // namespace
+
+std::span<const BehaviorSpec> behavior_registry() { return registry(); }
+
+Plan parse_plan(std::string_view xml, const std::string& file, const std::string& base_dir) {
+  return PlanParser(file, base_dir).parse(xml);
+}
+
+Plan load_plan(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path, 0}, "cannot open the plan file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_plan(text.str(), path, dir.empty() ? "." : dir);
+}
+
+std::string plan_schema() {
+  std::string x;
+  x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<!-- Prehend plans, format version 1. Generated by `prehend schema plan` from the\n"
+       "     behaviour registry (plans/src/plan_file.cpp); do not edit by hand. -->\n";
+  x += "<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\" elementFormDefault=\"qualified\">\n";
+  x += "  <xs:simpleType name=\"quantity\">\n    <xs:restriction base=\"xs:string\">\n"
+       "      <xs:pattern value=\"\\s*[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?\\s*(m|cm|mm|s|ms)?\\s*\"/>\n"
+       "    </xs:restriction>\n  </xs:simpleType>\n";
+  x += "  <xs:simpleType name=\"vector\">\n    <xs:restriction base=\"xs:string\">\n"
+       "      <xs:pattern value=\"\\s*\\S+\\s+\\S+\\s+\\S+\\s*\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+  x += "  <xs:simpleType name=\"hand\">\n    <xs:restriction base=\"xs:string\">\n"
+       "      <xs:enumeration value=\"right\"/>\n      <xs:enumeration value=\"left\"/>\n"
+       "      <xs:enumeration value=\"auto\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+  x += "  <xs:group name=\"node\">\n    <xs:choice>\n";
+  x += "      <xs:element name=\"sequence\" type=\"container\"/>\n      <xs:element name=\"parallel\" type=\"container\"/>\n";
+  for (const BehaviorSpec& s : registry()) x += "      <xs:element name=\"" + s.element + "\" type=\"" + s.element + "\"/>\n";
+  x += "    </xs:choice>\n  </xs:group>\n";
+  x += "  <xs:complexType name=\"container\">\n    <xs:group ref=\"node\" minOccurs=\"1\" maxOccurs=\"unbounded\"/>\n"
+       "    <xs:attribute name=\"start\" type=\"quantity\"/>\n  </xs:complexType>\n";
+  for (const BehaviorSpec& s : registry()) {
+    x += "  <xs:complexType name=\"" + s.element + "\">\n";
+    x += "    <xs:annotation><xs:documentation>" + s.description + "</xs:documentation></xs:annotation>\n";
+    x += "    <xs:attribute name=\"start\" type=\"quantity\"/>\n";
+    for (const ParamSpec& p : s.params)
+      x += "    <xs:attribute name=\"" + p.name + "\" type=\"" + xsd_type(p.kind) + "\"" +
+           (p.required ? " use=\"required\"" : "") + "/>\n";
+    x += "  </xs:complexType>\n";
+  }
+  x += "  <xs:element name=\"plan\">\n    <xs:complexType>\n"
+       "      <xs:group ref=\"node\" minOccurs=\"1\" maxOccurs=\"unbounded\"/>\n"
+       "      <xs:attribute name=\"version\" type=\"xs:string\" use=\"required\" fixed=\"1\"/>\n"
+       "      <xs:attribute name=\"name\" type=\"xs:string\"/>\n"
+       "      <xs:attribute name=\"scene\" type=\"xs:string\" use=\"required\"/>\n"
+       "      <xs:attribute name=\"human\" type=\"xs:string\"/>\n"
+       "      <xs:attribute name=\"time_limit\" type=\"quantity\"/>\n"
+       "    </xs:complexType>\n  </xs:element>\n</xs:schema>\n";
+  return x;
+}
+
+}  // namespace prehend

@@ -1,0 +1,105 @@
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+#include "prehend/plans/run.h"
+
+namespace prehend {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+const char* hand_name(char side) { return side == 'l' ? "left" : "right"; }
+
+}  // namespace
+
+std::string report_json(const Plan& plan, const RunResult& r) {
+  ordered_json out;
+  out["format"] = "prehend-report";
+  out["version"] = 1;
+  out["plan"] = plan.file;
+  out["scene"] = plan.scene.file;
+  out["human"] = plan.human;
+  out["tick"] = plan.dt;
+  out["simulated_time"] = r.simulated_time;
+  out["success"] = r.success;
+  out["timed_out"] = r.timed_out;
+  out["failure"] = r.failure;
+  ordered_json behaviors = ordered_json::array();
+  for (const BehaviorReport& b : r.behaviors) {
+    ordered_json j{{"path", b.path}, {"type", b.type}, {"line", b.where.line}, {"started", b.started}};
+    j["start"] = b.started ? ordered_json(b.start) : ordered_json(nullptr);
+    j["end"] = b.started ? ordered_json(b.end) : ordered_json(nullptr);
+    j["outcome"] = to_string(b.outcome.kind);
+    j["reason"] = b.outcome.reason;
+    if (!b.note.empty()) j["choice"] = b.note;
+    behaviors.push_back(std::move(j));
+  }
+  out["behaviors"] = std::move(behaviors);
+  ordered_json grasps = ordered_json::array();
+  for (const GraspRecord& g : r.grasps) {
+    ordered_json j{{"hand", hand_name(g.side)}, {"object", g.object}, {"part", g.part}, {"type", g.type},
+                   {"time", g.time},           {"active_fingers", g.active_fingers},
+                   {"touching_fingers", g.touching_fingers}};
+    ordered_json contacts = ordered_json::array();
+    for (const GraspContact& c : g.contacts)
+      contacts.push_back({{"sensor", c.sensor},
+                          {"segment", c.segment},
+                          {"finger", c.finger},
+                          {"state", to_string(c.contact.state)},
+                          {"point", vec(c.contact.point)},
+                          {"normal", vec(c.contact.normal)},
+                          {"depth", c.contact.depth}});
+    j["contacts"] = std::move(contacts);
+    grasps.push_back(std::move(j));
+  }
+  out["grasps"] = std::move(grasps);
+  out["frames"] = r.recording.frames.size();
+  out["tolerance"] = plan.scene.tolerance;
+  out["max_penetration"] = r.recording.max_penetration();
+  out["joint_limit_violations"] = r.recording.limit_violations(r.body);
+  return out.dump(2) + "\n";
+}
+
+std::string report_summary(const Plan& plan, const RunResult& r) {
+  std::string s;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s: %s after %.2f s simulated (%ld ticks)\n", plan.file.c_str(),
+                r.success ? "success" : "FAILED", r.simulated_time, r.profile.ticks);
+  s += buf;
+  for (const BehaviorReport& b : r.behaviors) {
+    if (b.started)
+      std::snprintf(buf, sizeof buf, "  %-40s %6.2f-%6.2f s  %s\n", b.path.c_str(), b.start, b.end, b.outcome.describe().c_str());
+    else
+      std::snprintf(buf, sizeof buf, "  %-40s %15s  not started\n", b.path.c_str(), "");
+    s += buf;
+    if (!b.note.empty()) {
+      s += "      (";
+      s += b.note;
+      s += ")\n";
+    }
+  }
+  for (const GraspRecord& g : r.grasps) {
+    std::string fingers;
+    for (int f : g.touching_fingers) {
+      if (!fingers.empty()) fingers += ',';
+      fingers += std::to_string(f);
+    }
+    std::snprintf(buf, sizeof buf, "  grasp: %s hand, %s on '%s' part '%s': fingers touching [%s], %zu contacts\n",
+                  hand_name(g.side), g.type.c_str(), g.object.c_str(), g.part.c_str(), fingers.c_str(), g.contacts.size());
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, "  max penetration %.2f mm (tolerance %.1f mm), joint-limit violations %d\n",
+                r.recording.max_penetration() * 1e3, plan.scene.tolerance * 1e3, r.recording.limit_violations(r.body));
+  s += buf;
+  if (!r.failure.empty()) {
+    s += "  failure: ";
+    s += r.failure;
+    s += '\n';
+  }
+  return s;
+}
+
+}  // namespace prehend
