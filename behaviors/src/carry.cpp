@@ -32,9 +32,12 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, std::string(p_.side == 'l' ? "left" : "right") + " hand holds nothing");
   Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   goal.translation() += p_.offset;
-  move_ = run(ctx, std::make_unique<ReachProgram>(type() + " " + ctx.world.object_name(*hand.held), *ctx.actor.body,
-                                                  *hand.arm, Eigen::Isometry3d::Identity(),
-                                                  std::vector<Eigen::Isometry3d>{goal}, p_.duration));
+  // Carrying a little short of the goal is no failure: within 1.5 cm and 10 deg.
+  auto move = std::make_unique<ReachProgram>(type() + " " + ctx.world.object_name(*hand.held), *ctx.actor.body, *hand.arm,
+                                             Eigen::Isometry3d::Identity(), std::vector<Eigen::Isometry3d>{goal},
+                                             p_.duration, priority::kMove, false);
+  move->accept_within(0.015, 10.0 * detail::kDeg);
+  move_ = run(ctx, std::move(move));
 }
 
 void CarryBehavior::on_update(BehaviorContext& ctx) {
@@ -75,12 +78,14 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
       if (p.y() <= bottom + 1e-3) top = std::max(top, p.y());
     }
   }
-  const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.01) : p_.max_drop;
+  const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.005) : p_.max_drop;
   Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   goal.translation().y() -= drop;
+  // No reachability check up front: the descent goes as far as the arm
+  // follows and ends on touching the support.
   lower_ = run(ctx, std::make_unique<ReachProgram>("lower " + held.name, *ctx.actor.body, *hand.arm,
                                                    Eigen::Isometry3d::Identity(), std::vector<Eigen::Isometry3d>{goal},
-                                                   p_.duration));
+                                                   p_.duration, priority::kMove, false));
 }
 
 void PlaceBehavior::on_update(BehaviorContext& ctx) {
@@ -98,21 +103,40 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
     open_ = let_go(ctx, hand, 0.5, [&](auto program) { return run(ctx, std::move(program)); });
     return;
   }
-  if (lower->status() == ProgramStatus::Stopped) return fail(ctx, OutcomeKind::CannotReach, lower->reason());
-  if (lower->status() == ProgramStatus::ReachedGoal)
-    fail(ctx, OutcomeKind::ObjectNotHeld, "no support under '" + ctx.scene.objects[held_].name + "' within reach");
+  if (lower->status() != ProgramStatus::Running)
+    fail(ctx, OutcomeKind::CannotReach,
+         "the descent ended before '" + ctx.scene.objects[held_].name + "' touched a support" +
+             (lower->reason().empty() ? std::string() : " (" + lower->reason() + ")"));
 }
 
 void RetractBehavior::on_start(BehaviorContext& ctx) {
+  // First draw the hand back towards the body and up a little, clear of
+  // what it was near; then the joints go to the rest posture.
   Hand& hand = ctx.actor.hand(p_.side);
-  std::vector<DofId> dofs = hand.arm->dofs;
-  if (!hand.held)
-    for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
-  move_ = run(ctx, MoveJointsProgram::to("retract", dofs, std::vector<double>(dofs.size(), 0.0), p_.duration));
+  const BodyState& state = *ctx.actor.state;
+  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
+  const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);
+  goal.translation() += 0.25 * back + Eigen::Vector3d(0, 0.05, 0);
+  auto withdraw = std::make_unique<ReachProgram>("withdraw", *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
+                                                 std::vector<Eigen::Isometry3d>{goal}, 0.4 * p_.duration,
+                                                 priority::kMove, false);
+  withdraw->accept_within(1.0, 3.2);  // as far back as the arm goes
+  move_ = run(ctx, std::move(withdraw));
 }
 
 void RetractBehavior::on_update(BehaviorContext& ctx) {
-  if (!ctx.actor.motor->program(move_)->running()) succeed(ctx);
+  if (ctx.actor.motor->program(move_)->running()) return;
+  if (!resting_) {
+    resting_ = true;
+    Hand& hand = ctx.actor.hand(p_.side);
+    std::vector<DofId> dofs = hand.arm->dofs;
+    if (!hand.held)
+      for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
+    for (const char* spine : {"vl1.flexion", "vt6.flexion"}) dofs.push_back(ctx.actor.body->dof(spine));
+    move_ = run(ctx, MoveJointsProgram::to("rest", dofs, std::vector<double>(dofs.size(), 0.0), 0.6 * p_.duration));
+    return;
+  }
+  succeed(ctx);
 }
 
 }  // namespace prehend

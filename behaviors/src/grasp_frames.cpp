@@ -52,13 +52,16 @@ std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& sta
     axis = world_from_part.linear().col(best);
   }
   if (axis.dot(up) < 0) axis = -axis;
-  const bool lying = std::abs(axis.dot(up)) < 0.5;
 
   const JointId shoulder = body.joint(std::string(1, side) + "_shoulder");
   const Eigen::Vector3d from_shoulder = centre - state.world_from_joint[shoulder].translation();
   const Eigen::Vector3d medial = state.world_from_body.linear() * Eigen::Vector3d(side == 'l' ? -1.0 : 1.0, 0, 0);
   Eigen::Vector3d horizontal = from_shoulder - from_shoulder.dot(up) * up;
   if (horizontal.norm() > 1e-9) horizontal.normalize();
+  // A sphere has no axis of its own: take the horizontal one across the
+  // approach, so the palm can come from the side or from above.
+  if (part.primitive.kind == PrimitiveKind::Sphere && horizontal.norm() > 0.5) axis = up.cross(horizontal).normalized();
+  const bool lying = std::abs(axis.dot(up)) < 0.5;
   // The palm should face away from the shoulder, towards the body's midline,
   // and down onto a part lying on a support.
   Eigen::Vector3d preferred = 0.6 * horizontal + 0.8 * medial + (lying ? -1.5 : 0.0) * up;
@@ -80,8 +83,12 @@ std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& sta
     if (n.dot(up) > 0.3) continue;  // palm facing up from under the part
     if (n.dot(horizontal) < -0.2 && !lying) continue;  // reaching round to the far side
     const double distance = support_distance(part.primitive, part_from_world * (-n)) + type.palm_clearance;
-    const Eigen::Vector3d palm = centre - distance * n;
-    for (double tilt : {0.0, -20.0, 20.0, -40.0, 40.0}) {
+    // Along the axis: the middle, then higher and lower (a hand low on a
+    // standing glass meets the table with its little finger).
+    const double half = support_distance(part.primitive, part_from_world * axis);
+    for (double along : {0.0, 0.15, -0.15, 0.3, 0.45}) {
+    const Eigen::Vector3d palm = centre + along * half * axis - distance * n;
+    for (double tilt : {0.0, -10.0, 10.0, -20.0, 20.0, -30.0, 30.0, -40.0, 40.0}) {
       for (double sign : {1.0, -1.0}) {
         Eigen::Vector3d thumb = Eigen::AngleAxisd(tilt * kDeg, n) * (sign * axis);
         // Prefer the thumb up or away from the body.
@@ -98,12 +105,15 @@ std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& sta
         t.world_from_tool.translation() = palm;
         t.approach = n;
         char buf[160];
-        std::snprintf(buf, sizeof buf, "palm facing (%.2f, %.2f, %.2f), thumb %s the axis, tilted %+.0f deg", n.x(),
-                      n.y(), n.z(), sign > 0 ? "along" : "against", tilt);
+        std::snprintf(buf, sizeof buf, "palm facing (%.2f, %.2f, %.2f) at %+.0f%% of the half length, thumb %s the axis, tilted %+.0f deg",
+                      n.x(), n.y(), n.z(), 100 * along, sign > 0 ? "along" : "against", tilt);
         t.description = buf;
-        const double cost = std::acos(std::clamp(n.dot(preferred), -1.0, 1.0)) + 0.5 * thumb_cost + 0.004 * std::abs(tilt);
+        const double cost = std::acos(std::clamp(n.dot(preferred), -1.0, 1.0)) + 0.5 * thumb_cost +
+                            0.004 * std::abs(tilt) + 0.3 * std::abs(along);
+        t.cost = cost;
         out.push_back({cost, t});
       }
+    }
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });

@@ -13,9 +13,9 @@ const std::vector<GraspType>& types() {
     wrap.description = "medium wrap: palm on the part, fingers around it, thumb opposing (Cutkosky power grasp)";
     wrap.active_fingers = {1, 2, 3, 4, 5};
     wrap.palm = true;
-    wrap.wide = {{{-10, 60, 0, 0}, {-20, 8, 0, 0}, {-20, 0, 0, 0}, {-20, 8, 0, 0}, {-20, 12, 0, 0}}};
-    wrap.preshape = {{{0, 50, 0, 0}, {-5, 4, 10, 7}, {-5, 0, 10, 7}, {-5, 4, 10, 7}, {-5, 6, 10, 7}}};
-    wrap.closed = {{{50, 30, 40, 60}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}}};
+    wrap.wide = {{{-20, -10, -10, -10}, {-20, 8, 0, 0}, {-20, 0, 0, 0}, {-20, 8, 0, 0}, {-20, 12, 0, 0}}};
+    wrap.preshape = {{{-20, -10, 0, 0}, {-5, 4, 10, 7}, {-5, 0, 10, 7}, {-5, 4, 10, 7}, {-5, 6, 10, 7}}};
+    wrap.closed = {{{50, 40, 40, 60}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}}};
     t.push_back(wrap);
     return t;
   }();

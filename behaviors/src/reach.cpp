@@ -1,10 +1,55 @@
 #include <cstdio>
+#include <cstdlib>
 
 #include "hand_support.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
+namespace {
+
+// Checks postures of the hand against the scene without moving anything:
+// clear when no sensor touches another object and none is deeper than the
+// tolerance in the target (paper 001 §4.3: a collision-free grasp position).
+class ClearanceCheck {
+ public:
+  ClearanceCheck(BehaviorContext& ctx, const Hand& hand, ObjectId target)
+      : ctx_(ctx), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
+        fingers_(detail::finger_dofs(hand)) {}
+
+  bool clear(const Eigen::VectorXd& q, const std::vector<double>& finger_values) {
+    scratch_.q = q;
+    for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
+    ctx_.actor.body->constrain(scratch_.q);
+    forward_kinematics(*ctx_.actor.body, scratch_);
+    ctx_.world.query(sensors_, scratch_, contacts_);
+    for (const SensorContact& c : contacts_)
+      if (c.object != target_ || c.state == ContactState::Collide) {
+        if (std::getenv("PREHEND_DEBUG_REACH"))
+          std::fprintf(stderr, "blocked: %s in %s depth %.1f mm\n", ctx_.world.sensor(c.sensor).name.c_str(),
+                       ctx_.world.object_name(c.object).c_str(), c.depth * 1e3);
+        return false;
+      }
+    return true;
+  }
+
+ private:
+  BehaviorContext& ctx_;
+  ObjectId target_;
+  BodyState scratch_;
+  std::vector<SensorId> sensors_;
+  std::vector<DofId> fingers_;
+  std::vector<SensorContact> contacts_;
+};
+
+Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = (1.0 - u) * a.translation() + u * b.translation();
+  out.linear() = Eigen::Quaterniond(a.linear()).slerp(u, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  return out;
+}
+
+}  // namespace
 
 void ReachBehavior::on_start(BehaviorContext& ctx) {
   const SceneObject* object = ctx.scene.find_object(p_.object);
@@ -14,49 +59,138 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   const GraspType& type = find_grasp_type(p_.type);
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
-  const BodyState& state = *ctx.actor.state;
-
-  // The first candidate pose whose grasp and pre-grasp poses the arm reaches.
-  const std::vector<GraspTarget> candidates = grasp_candidates(body, state, p_.side, *object, *part, type);
+  const BodyState& now = *ctx.actor.state;
+  const std::vector<double> wide = detail::posture(type.wide), preshape = detail::posture(type.preshape);
+  ClearanceCheck check(ctx, hand, ctx.world.object_id(p_.object));
   IkOptions plan;
   plan.max_attempts = 6;
+  IkOptions track;
+  track.max_attempts = 1;
+
+  // The first candidate whose grasp and pre-grasp poses the arm reaches with
+  // the hand clear of the scene, and a path to them that stays clear;
+  // upright first, then leaning forward a little, as people do over a counter.
+  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
   double best_residual = 1e9;
-  std::string best_reason;
-  bool found = false;
-  Eigen::Isometry3d pre = Eigen::Isometry3d::Identity();
-  for (std::size_t i = 0; i < candidates.size() && i < 60 && !found; ++i) {
-    const GraspTarget& c = candidates[i];
-    const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
-    Eigen::VectorXd q = state.q;
-    const IkResult at = ik.solve(state, c.world_from_tool, q, plan);
-    if (!at.converged()) {
-      const double residual = at.position_error + 0.1 * at.orientation_error;
-      if (residual < best_residual) {
-        best_residual = residual;
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "cannot reach part '%s' of '%s' (residual %.3f m, %.1f deg)", part->name.c_str(),
-                      object->name.c_str(), at.position_error, at.orientation_error / detail::kDeg);
-        best_reason = buf;
-      }
-      continue;
+  std::string best_reason = "no grasp pose found";
+  int reachable = 0, blocked_at = 0, blocked_pre = 0, blocked_path = 0;
+  std::vector<Eigen::Isometry3d> path;
+  double leaned = 0.0;
+  // Candidates of every lean, most natural first; leaning costs a little.
+  constexpr double kLeans[] = {0.0, 10.0, 20.0};
+  std::vector<BodyState> leaned_states;
+  std::vector<std::pair<GraspTarget, int>> candidates;
+  for (int l = 0; l < 3; ++l) {
+    BodyState state = now;
+    for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
+    body.constrain(state.q);
+    forward_kinematics(body, state);
+    for (GraspTarget& c : grasp_candidates(body, state, p_.side, *object, *part, type)) {
+      c.cost += 0.006 * kLeans[l];
+      candidates.emplace_back(std::move(c), l);
     }
-    pre = c.world_from_tool;
-    pre.translation() += -p_.approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
-    Eigen::VectorXd q_pre = state.q;
-    if (!ik.solve(state, pre, q_pre, plan).converged()) continue;
-    target_ = c;
-    found = true;
+    leaned_states.push_back(std::move(state));
   }
-  if (!found) return fail(ctx, OutcomeKind::CannotReach, best_reason.empty() ? "no grasp pose found" : best_reason);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
+  {
+    for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
+      const GraspTarget& c = candidates[i].first;
+      const BodyState& state = leaned_states[candidates[i].second];
+      const double lean = kLeans[candidates[i].second];
+      const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
+      Eigen::VectorXd q = state.q;
+      const IkResult at = ik.solve(state, c.world_from_tool, q, plan);
+      if (std::getenv("PREHEND_DEBUG_REACH"))
+        std::fprintf(stderr, "candidate %.3f lean %.0f %s: %s\n", c.cost, lean, c.description.c_str(), at.describe().c_str());
+      if (!at.converged()) {
+        const double residual = at.position_error + 0.1 * at.orientation_error;
+        if (residual < best_residual) {
+          best_residual = residual;
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "cannot reach part '%s' of '%s' (residual %.3f m, %.1f deg)",
+                        part->name.c_str(), object->name.c_str(), at.position_error, at.orientation_error / detail::kDeg);
+          best_reason = buf;
+        }
+        continue;
+      }
+      ++reachable;
+      if (!check.clear(q, preshape)) {
+        ++blocked_at;
+        continue;
+      }
+      Eigen::Isometry3d pre = c.world_from_tool;
+      pre.translation() += -p_.approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
+      Eigen::VectorXd q_pre = q;
+      if (!ik.solve(state, pre, q_pre, plan).converged() || !check.clear(q_pre, wide)) {
+        ++blocked_pre;
+        continue;
+      }
+      ++blocked_path;
+      // The way there, sampled (with the lean already done, the conservative
+      // side): raise a via point above the pre-grasp pose until the open
+      // hand passes clear of everything.
+      const Eigen::Isometry3d from = ik.tool_pose(now, now.q);
+      for (double lift : {0.0, 0.06, 0.12, 0.2}) {
+        std::vector<Eigen::Isometry3d> way;
+        if (lift > 0.0) {
+          Eigen::Isometry3d via = lerp(from, pre, 0.6);
+          via.translation().y() = std::max(via.translation().y(), pre.translation().y()) + lift;
+          way.push_back(via);
+        }
+        way.push_back(pre);
+        Eigen::VectorXd qs = state.q;
+        bool ok = true;
+        Eigen::Isometry3d last = from;
+        for (const Eigen::Isometry3d& w : way) {
+          for (int k = 1; k <= 6 && ok; ++k) {
+            const IkResult r = ik.solve(state, lerp(last, w, k / 6.0), qs, track);
+            ok = r.converged() ? check.clear(qs, wide) : true;  // an unfollowed sample is judged by its neighbours
+          }
+          last = w;
+        }
+        // The approach itself, with the fingers going from wide to the pre-shape.
+        for (int k = 1; k < 6 && ok; ++k) {
+          std::vector<double> fingers(wide.size());
+          for (std::size_t f = 0; f < wide.size(); ++f) fingers[f] = wide[f] + k / 6.0 * (preshape[f] - wide[f]);
+          const IkResult r = ik.solve(state, lerp(pre, c.world_from_tool, k / 6.0), qs, track);
+          ok = r.converged() ? check.clear(qs, fingers) : true;
+        }
+        if (!ok) continue;
+        way.push_back(c.world_from_tool);
+        path = way;
+        target_ = c;
+        leaned = lean;
+        --blocked_path;
+        std::string detail = c.description;
+        if (lift > 0) detail += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
+        if (lean > 0) detail += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
+        set_detail(detail);
+        break;
+      }
+    }
+  }
+  if (path.empty() && reachable > 0) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "no collision-free way to grasp part '%s' of '%s': of %d reachable hand poses, %d touch the scene, "
+                  "%d have no clear pre-grasp pose, %d no clear path",
+                  part->name.c_str(), object->name.c_str(), reachable, blocked_at, blocked_pre, blocked_path);
+    best_reason = buf;
+  }
+  if (path.empty()) return fail(ctx, OutcomeKind::CannotReach, best_reason);
 
   reach_ = run(ctx, std::make_unique<ReachProgram>("reach " + p_.object, body, *hand.arm, target_.wrist_from_tool,
-                                                   std::vector<Eigen::Isometry3d>{pre, target_.world_from_tool},
-                                                   p_.duration));
+                                                   path, p_.duration, priority::kMove, leaned == 0.0));
+  if (leaned > 0.0) {
+    std::vector<double> lean_values;
+    for (DofId d : spine) lean_values.push_back(now.q[d] + 0.5 * leaned * detail::kDeg);
+    run(ctx, MoveJointsProgram::to("lean", spine, lean_values, p_.duration, priority::kPosture));
+  }
   // Pre-shape: widest at two thirds of the reach, then the type's pre-shape.
   run(ctx, std::make_unique<MoveJointsProgram>(
                "preshape", detail::finger_dofs(hand),
-               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, detail::posture(type.wide)},
-                                                        {p_.duration, detail::posture(type.preshape)}}));
+               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, wide}, {p_.duration, preshape}}));
 }
 
 void ReachBehavior::on_update(BehaviorContext& ctx) {

@@ -176,7 +176,7 @@ class BodyBuilder {
     const Vector3d mcp1 = cmc + len("thumb_metacarpal") * dd;
     const Vector3d ip1 = mcp1 + len("thumb_proximal") * dd;
     const Vector3d tip1 = ip1 + len("thumb_distal") * dd;
-    add(s + "_carpometacarpal_1", s + "_radiocarpal", cmc, s + "_metacarpal_1", mcp1, 1.15 * r,
+    add(s + "_carpometacarpal_1", s + "_radiocarpal", cmc, s + "_metacarpal_1", mcp1, r,
         A({{"flexion", palm_normal}, {"abduction", lift}}));
     add(s + "_metacarpophalangeal_1", s + "_carpometacarpal_1", mcp1, s + "_carpal_proximal_phalanx_1", ip1, 1.05 * r,
         A({{"flexion", thumb_flexion}}));

@@ -60,12 +60,13 @@ void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> target
 // --------------------------------------------------------------------- Reach
 
 ReachProgram::ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
-                           std::vector<Eigen::Isometry3d> waypoints, double duration, int priority)
+                           std::vector<Eigen::Isometry3d> waypoints, double duration, int priority, bool check_goal)
     : MotorProgram(std::move(name), arm.dofs, priority),
       arm_(arm),
       ik_(body, arm, tip_from_tool),
       path_(std::move(waypoints)),
-      duration_(std::max(duration, 1e-3)) {}
+      duration_(std::max(duration, 1e-3)),
+      check_goal_(check_goal) {}
 
 void ReachProgram::start(const MotorContext& ctx) {
   t0_ = ctx.time;
@@ -78,6 +79,7 @@ void ReachProgram::start(const MotorContext& ctx) {
     cumulative_.push_back(cumulative_.back() + e.position + 0.1 * e.orientation);
   }
   // Can the goal be reached at all? Decide now, not at the end of the move.
+  if (!check_goal_) return;
   Eigen::VectorXd q = q_;
   last_ = ik_.solve(ctx.state, path_.back(), q);
   if (!last_.converged()) {
@@ -114,7 +116,8 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   last_ = ik_.solve(ctx.state, pose_at(progress_), q_, track);
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
   if (tau >= 1.0) {
-    if (last_.converged()) finish();
+    const bool close_enough = last_.position_error <= accept_position_ && last_.orientation_error <= accept_orientation_;
+    if (last_.converged() || close_enough) finish();
     else stop_with("cannot reach: " + last_.describe());
   }
 }

@@ -35,6 +35,7 @@ std::string report_json(const Plan& plan, const RunResult& r) {
     j["outcome"] = to_string(b.outcome.kind);
     j["reason"] = b.outcome.reason;
     if (!b.note.empty()) j["choice"] = b.note;
+    if (!b.detail.empty()) j["detail"] = b.detail;
     behaviors.push_back(std::move(j));
   }
   out["behaviors"] = std::move(behaviors);
@@ -75,9 +76,10 @@ std::string report_summary(const Plan& plan, const RunResult& r) {
     else
       std::snprintf(buf, sizeof buf, "  %-40s %15s  not started\n", b.path.c_str(), "");
     s += buf;
-    if (!b.note.empty()) {
+    for (const std::string* extra : {&b.note, &b.detail}) {
+      if (extra->empty()) continue;
       s += "      (";
-      s += b.note;
+      s += *extra;
       s += ")\n";
     }
   }

@@ -134,6 +134,7 @@ class Executor {
       r.end = n.end;
       r.outcome = n.started ? n.outcome : Outcome{OutcomeKind::Stopped, "not started"};
       r.note = n.node->note;
+      if (n.behavior) r.detail = n.behavior->detail();
       if (n.started && n.status == BehaviorStatus::Done && !n.outcome.ok() && failure.empty())
         failure = SourceLocation{file, n.node->where.line}.file + ":" + std::to_string(n.node->where.line) + ": " +
                   n.path + ": " + n.outcome.describe();
@@ -190,7 +191,12 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
     f.q = state.q;
     f.world_from_body = state.world_from_body;
     for (int o = 0; o < world.object_count(); ++o) f.objects.push_back(world.object_pose(o));
-    for (const SensorContact& c : world.contacts()) f.max_depth = std::max(f.max_depth, c.depth);
+    for (const SensorContact& c : world.contacts())
+      if (c.depth > f.max_depth) {
+        f.max_depth = c.depth;
+        f.deepest_sensor = c.sensor;
+        f.deepest_object = c.object;
+      }
     rec.frames.push_back(std::move(f));
   };
   record(0.0);

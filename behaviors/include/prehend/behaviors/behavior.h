@@ -84,6 +84,8 @@ class Behavior {
   BehaviorStatus status() const { return status_; }
   const Outcome& outcome() const { return outcome_; }
   double start_time() const { return start_time_; }
+  /// What the behaviour chose or found, for the report ("palm facing ...").
+  const std::string& detail() const { return detail_; }
   double end_time() const { return end_time_; }
 
   void start(BehaviorContext& ctx);
@@ -99,6 +101,7 @@ class Behavior {
   ProgramId run(BehaviorContext& ctx, std::unique_ptr<MotorProgram> program);
   /// Hands an owned program over (it is no longer released at the end).
   void hand_over(ProgramId id);
+  void set_detail(std::string d) { detail_ = std::move(d); }
 
  private:
   void end(BehaviorContext& ctx);
@@ -107,6 +110,7 @@ class Behavior {
   Outcome outcome_;
   double start_time_ = 0.0, end_time_ = 0.0;
   std::vector<ProgramId> owned_;
+  std::string detail_;
 };
 
 }  // namespace prehend

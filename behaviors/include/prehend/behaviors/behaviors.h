@@ -124,6 +124,7 @@ class RetractBehavior : public Behavior {
   void on_update(BehaviorContext& ctx) override;
   Params p_;
   ProgramId move_ = -1;
+  bool resting_ = false;
 };
 
 class WaitBehavior : public Behavior {

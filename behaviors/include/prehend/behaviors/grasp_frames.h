@@ -21,6 +21,7 @@ struct GraspTarget {
   Eigen::Isometry3d world_from_tool;   ///< where it goes
   Eigen::Vector3d approach;            ///< unit, world: the direction the palm moves in
   std::string description;             ///< "palm facing (0.80, 0.00, 0.60), thumb tilted -25 deg"
+  double cost = 0.0;                   ///< how unnatural (rad-like units); candidates come sorted by it
 };
 
 /// The hand's reference frame on its wrist segment: the palm surface point

@@ -19,6 +19,8 @@ struct RecordedFrame {
   Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> objects;            ///< world pose of each scene object
   double max_depth = 0.0;                            ///< deepest sensor penetration this frame (m)
+  int deepest_sensor = -1;                           ///< who, when max_depth > 0
+  int deepest_object = -1;
 };
 
 struct Recording {

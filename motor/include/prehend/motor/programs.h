@@ -59,12 +59,21 @@ class ReachProgram : public MotorProgram {
   /// Moves the tool frame (`tip_from_tool` on the last joint of `arm`) from
   /// where it is through `waypoints` (world poses; the last is the goal) in
   /// `duration`. Stops with "cannot reach" when IK cannot follow.
+  /// `check_goal`: refuse at start when the goal is out of reach from the
+  /// current posture (off when the body itself moves during the reach).
   ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
-               std::vector<Eigen::Isometry3d> waypoints, double duration, int priority = priority::kMove);
+               std::vector<Eigen::Isometry3d> waypoints, double duration, int priority = priority::kMove,
+               bool check_goal = true);
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
   /// The IK result at the goal (after the last tick) or of the first failure.
   const IkResult& ik_result() const { return last_; }
+  /// Accept ending this far from the goal (m, rad) as reaching it: for
+  /// carrying, where a centimetre short is no failure. Default: the IK tolerances.
+  void accept_within(double position, double orientation) {
+    accept_position_ = position;
+    accept_orientation_ = orientation;
+  }
   /// Fraction of the path done, 0..1.
   double progress() const { return progress_; }
 
@@ -75,6 +84,8 @@ class ReachProgram : public MotorProgram {
   std::vector<Eigen::Isometry3d> path_;  // start pose first
   std::vector<double> cumulative_;       // arc length (m + weighted rad) to each point
   double duration_;
+  bool check_goal_;
+  double accept_position_ = 0.0, accept_orientation_ = 0.0;
   double t0_ = 0.0;
   double progress_ = 0.0;
   IkResult last_;

@@ -20,7 +20,8 @@ struct BehaviorReport {
   bool started = false;
   double start = 0.0, end = 0.0;  ///< s
   Outcome outcome;
-  std::string note;               ///< automatic choices
+  std::string note;               ///< automatic choices made when the plan was read
+  std::string detail;             ///< what the behaviour chose while running
 };
 
 /// Wall-clock seconds spent in each phase of the tick, summed over the run.
