@@ -72,7 +72,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   // upright first, then leaning forward a little, as people do over a counter.
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
   double best_residual = 1e9;
-  std::string best_reason = "no grasp pose found";
+  std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_pre = 0, blocked_path = 0;
   std::vector<Eigen::Isometry3d> path;
   double leaned = 0.0;
@@ -108,7 +108,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
         if (residual < best_residual) {
           best_residual = residual;
           char buf[200];
-          std::snprintf(buf, sizeof buf, "cannot reach part '%s' of '%s' (residual %.3f m, %.1f deg)",
+          std::snprintf(buf, sizeof buf, "part '%s' of '%s' is out of reach (residual %.3f m, %.1f deg)",
                         part->name.c_str(), object->name.c_str(), at.position_error, at.orientation_error / detail::kDeg);
           best_reason = buf;
         }

@@ -72,11 +72,13 @@ void ReachProgram::start(const MotorContext& ctx) {
   t0_ = ctx.time;
   q_ = ctx.state.q;
   path_.insert(path_.begin(), ik_.tool_pose(ctx.state, q_));
-  // Arc length over the path, rotations weighted as 0.1 m per rad.
+  // Arc length over the path: the hand point's distance, so that its speed
+  // is the minimum-jerk bell; rotations weigh in only a little (1 cm per rad)
+  // so that a turn on the spot still takes time.
   cumulative_.assign(1, 0.0);
   for (std::size_t i = 1; i < path_.size(); ++i) {
     const PoseError e = pose_error(path_[i - 1], path_[i]);
-    cumulative_.push_back(cumulative_.back() + e.position + 0.1 * e.orientation);
+    cumulative_.push_back(cumulative_.back() + e.position + 0.01 * e.orientation);
   }
   // Can the goal be reached at all? Decide now, not at the end of the move.
   if (!check_goal_) return;
@@ -84,7 +86,7 @@ void ReachProgram::start(const MotorContext& ctx) {
   last_ = ik_.solve(ctx.state, path_.back(), q);
   if (!last_.converged()) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "cannot reach (residual %.3f m, %.1f deg)", last_.position_error,
+    std::snprintf(buf, sizeof buf, "goal out of reach (residual %.3f m, %.1f deg)", last_.position_error,
                   last_.orientation_error * 180.0 / 3.14159265358979);
     stop_with(buf);
   }
@@ -118,7 +120,7 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   if (tau >= 1.0) {
     const bool close_enough = last_.position_error <= accept_position_ && last_.orientation_error <= accept_orientation_;
     if (last_.converged() || close_enough) finish();
-    else stop_with("cannot reach: " + last_.describe());
+    else stop_with("the arm could not follow to the goal: " + last_.describe());
   }
 }
 

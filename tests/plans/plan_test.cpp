@@ -1,0 +1,260 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "prehend/behaviors/grasp_frames.h"
+#include "prehend/engine/error.h"
+#include "prehend/engine/kinematics.h"
+#include "prehend/plans/plan.h"
+#include "prehend/plans/run.h"
+
+namespace prehend {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kExamples = PREHEND_SOURCE_DIR "/examples";
+
+// Plans parsed from text next to the examples, so "../assets/..." resolves.
+Plan parse(const std::string& body, const std::string& extra_root_attributes = "") {
+  const std::string xml = "<plan version=\"1\" scene=\"../assets/scenes/kitchen.xml\"" + extra_root_attributes + ">\n" +
+                          body + "\n</plan>\n";
+  return parse_plan(xml, "plan.xml", kExamples);
+}
+
+void expect_error(const std::string& body, int line, const std::string& words, const std::string& root = "") {
+  try {
+    (void)parse(body, root);
+    FAIL() << "expected an error containing '" << words << "'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("plan.xml:" + std::to_string(line) + ": ", 0), 0u) << e.what();
+  }
+}
+
+TEST(PlanFile, TakeExpandsToReachGraspLift) {
+  const Plan p = parse("<take object=\"glass\"/>");
+  ASSERT_EQ(p.root.children.size(), 1u);
+  const PlanNode& take = p.root.children[0];
+  EXPECT_EQ(take.kind, PlanNode::Kind::Sequence);
+  ASSERT_EQ(take.children.size(), 3u);
+  EXPECT_EQ(take.children[0].element, "reach");
+  EXPECT_EQ(take.children[1].element, "grasp");
+  EXPECT_EQ(take.children[2].element, "lift");
+  EXPECT_EQ(take.children[0].param("part").text, "body");  // the glass's first part
+  EXPECT_EQ(take.children[0].param("hand").text, "right");
+  EXPECT_NE(take.note.find("auto: right hand"), std::string::npos) << take.note;
+  EXPECT_DOUBLE_EQ(take.children[2].param("height").number, 0.1);
+  EXPECT_EQ(p.human, "alice");
+}
+
+TEST(PlanFile, AutoHandTakesTheObjectsSide) {
+  const Plan p = parse("<reach object=\"bottle\"/>");
+  EXPECT_EQ(p.root.children[0].param("hand").text, "left");  // the bottle stands on the left
+  // Later steps without an object use the hand used last.
+  const Plan q = parse("<take object=\"bottle\"/>\n<place/>");
+  EXPECT_EQ(q.root.children[1].param("hand").text, "left");
+}
+
+TEST(PlanFile, UnitsAndStart) {
+  const Plan p = parse("<parallel start=\"500ms\"><wait duration=\"1.5s\"/><wait duration=\"250ms\"/></parallel>");
+  EXPECT_DOUBLE_EQ(p.root.children[0].start_delay, 0.5);
+  EXPECT_DOUBLE_EQ(p.root.children[0].children[1].param("duration").number, 0.25);
+}
+
+TEST(PlanFile, UnknownElement) {
+  expect_error("<sequence>\n  <juggle object=\"glass\"/>\n</sequence>", 3, "unknown element <juggle> (allowed: sequence, parallel, take, reach");
+}
+
+TEST(PlanFile, UnknownAttribute) {
+  expect_error("<take object=\"glass\" speed=\"fast\"/>", 2, "unknown attribute 'speed' on <take> (allowed: start, object, part");
+}
+
+TEST(PlanFile, MissingObject) { expect_error("<grasp hand=\"right\"/>", 2, "<grasp> needs the attribute 'object'"); }
+
+TEST(PlanFile, UnknownObjectListsTheScenesObjects) {
+  expect_error("<take object=\"cup\"/>", 2, "no object 'cup' in the scene (objects: counter, glass, mug, bottle, pen, ball, coin)");
+}
+
+TEST(PlanFile, UnknownPart) {
+  expect_error("\n<take object=\"mug\" part=\"spout\"/>", 3, "object 'mug' has no part 'spout' (parts: body, handle)");
+}
+
+TEST(PlanFile, BadHand) { expect_error("<take object=\"glass\" hand=\"third\"/>", 2, "attribute 'hand' must be right, left or auto, got 'third'"); }
+
+TEST(PlanFile, BothHandsNotYet) { expect_error("<take object=\"glass\" hand=\"both\"/>", 2, "hand='both' (two-handed grasps) is not supported yet"); }
+
+TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: cylindrical)"); }
+
+TEST(PlanFile, DurationWithAWrongUnit) {
+  expect_error("<wait duration=\"3 kg\"/>", 2, "attribute 'duration': expected a duration, got '3 kg' (kg is a unit of mass)");
+}
+
+TEST(PlanFile, ZeroDuration) { expect_error("<wait duration=\"0\"/>", 2, "attribute 'duration' must be a positive duration"); }
+
+TEST(PlanFile, NegativeStart) { expect_error("<wait duration=\"1\" start=\"-1s\"/>", 2, "attribute 'start' must not be negative"); }
+
+TEST(PlanFile, EmptySequence) { expect_error("<sequence>\n</sequence>", 2, "<sequence> is empty"); }
+
+TEST(PlanFile, UnknownHuman) { expect_error("<wait duration=\"1\"/>", 1, "no human 'zoe' in scene", " human=\"zoe\""); }
+
+TEST(PlanFile, WrongVersionAndMissingScene) {
+  try {
+    (void)parse_plan("<plan version=\"3\" scene=\"x.xml\"><wait duration=\"1\"/></plan>", "plan.xml", kExamples);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unsupported plan version '3'"), std::string::npos);
+  }
+  try {
+    (void)parse_plan("<plan version=\"1\" scene=\"nope.xml\">\n<wait duration=\"1\"/></plan>", "plan.xml", kExamples);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_NE(std::string(e.what()).find("nope.xml' not found"), std::string::npos);
+  }
+}
+
+TEST(PlanSchema, CommittedSchemaIsTheGeneratedOne) {
+  std::ifstream in(PREHEND_SOURCE_DIR "/plans/schema/plan.xsd");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), plan_schema()) << "regenerate: build/cli/prehend schema plan > plans/schema/plan.xsd";
+  for (const BehaviorSpec& s : behavior_registry())
+    EXPECT_NE(text.str().find("<xs:complexType name=\"" + s.element + "\">"), std::string::npos) << s.element;
+}
+
+// ------------------------------------------------------------ running plans
+
+const RunResult& take_glass() {
+  static const Plan plan = load_plan(kExamples + "/take_glass.xml");
+  static const RunResult result = run_plan(plan);
+  return result;
+}
+
+TEST(TakeGlass, SucceedsWithEveryFingerOnTheGlass) {
+  const RunResult& r = take_glass();
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), 1u);
+  const GraspRecord& g = r.grasps[0];
+  EXPECT_EQ(g.object, "glass");
+  EXPECT_EQ(g.touching_fingers, (std::vector<int>{1, 2, 3, 4, 5}));
+  for (const GraspContact& c : g.contacts) {
+    EXPECT_LE(c.contact.depth, 0.002) << c.sensor;
+    EXPECT_GT(c.contact.normal.norm(), 0.99);
+  }
+  EXPECT_LE(r.recording.max_penetration(), 0.002);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+  // The glass went up with the hand: 10 cm.
+  const double before = r.recording.frames.front().objects[1].translation().y();
+  const double after = r.recording.frames.back().objects[1].translation().y();
+  EXPECT_NEAR(after - before, 0.10, 0.01);
+}
+
+TEST(TakeGlass, HandSpeedDuringTheReachIsBellShaped) {
+  const RunResult& r = take_glass();
+  const BehaviorReport& reach = r.behaviors.at(0);
+  ASSERT_EQ(reach.type, "reach");
+  BodyState s(r.body);
+  const JointId wrist = r.body.joint("r_radiocarpal");
+  // The hand's reference point (the palm frame the reach moves), not the wrist.
+  const Eigen::Vector3d palm = palm_frame(r.body, 'r').translation();
+  std::vector<double> speed;
+  Eigen::Vector3d last = Eigen::Vector3d::Zero();
+  for (const RecordedFrame& f : r.recording.frames) {
+    if (f.time < reach.start - 1e-9 || f.time > reach.end + 1e-9) continue;
+    s.q = f.q;
+    s.world_from_body = f.world_from_body;
+    forward_kinematics(r.body, s);
+    const Eigen::Vector3d p = s.world_from_joint[wrist] * palm;
+    if (!speed.empty() || f.time > reach.start + 1e-9) speed.push_back((p - last).norm() / r.recording.frame_time);
+    last = p;
+  }
+  ASSERT_GT(speed.size(), 100u);
+  const auto peak = std::max_element(speed.begin(), speed.end()) - speed.begin();
+  const double at = double(peak) / double(speed.size());
+  EXPECT_GT(at, 0.3);
+  EXPECT_LT(at, 0.7);
+  // One peak: rising before it and falling after it, allowing 15% ripple
+  // (the arm's IK lags the path by a few ticks where it nears a joint limit).
+  const double top = speed[peak];
+  double high = 0.0;
+  for (long i = 0; i < peak; ++i) {
+    high = std::max(high, speed[i]);
+    EXPECT_GE(speed[i] + 0.15 * top, high) << "dip before the peak at " << i;
+  }
+  double low = top;
+  for (std::size_t i = peak; i < speed.size(); ++i) {
+    low = std::min(low, speed[i]);
+    EXPECT_LE(speed[i], low + 0.15 * top) << "second rise at " << i;
+  }
+  EXPECT_LT(speed.front(), 0.1 * top);
+  EXPECT_LT(speed.back(), 0.1 * top);
+}
+
+TEST(TakeGlass, SamePlanGivesByteIdenticalOutputs) {
+  const Plan plan = load_plan(kExamples + "/take_glass.xml");
+  const fs::path dir = fs::temp_directory_path() / "prehend_determinism";
+  fs::create_directories(dir);
+  std::string first_tracks, first_report;
+  for (int run = 0; run < 2; ++run) {
+    const RunResult r = run_plan(plan);
+    write_tracks_csv((dir / "tracks.csv").string(), r.body, r.recording);
+    std::ifstream in(dir / "tracks.csv");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (run == 0) {
+      first_tracks = text.str();
+      first_report = report_json(plan, r);
+    } else {
+      EXPECT_EQ(text.str(), first_tracks);
+      EXPECT_EQ(report_json(plan, r), first_report);
+    }
+  }
+  EXPECT_GT(first_tracks.size(), 10000u);
+  fs::remove_all(dir);
+}
+
+TEST(Examples, MoveTheGlassAndPutItDown) {
+  const Plan plan = load_plan(kExamples + "/move_glass.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  const Eigen::Vector3d start = r.recording.frames.front().objects[1].translation();
+  const Eigen::Vector3d end = r.recording.frames.back().objects[1].translation();
+  EXPECT_NEAR(end.x() - start.x(), 0.15, 0.015);  // moved 15 cm to the left
+  EXPECT_NEAR(end.y(), 0.90, 0.003);              // standing on the counter again
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+}
+
+class ExamplePlans : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExamplePlans, SucceedWithoutPenetrationOrLimitViolations) {
+  const Plan plan = load_plan(kExamples + "/" + GetParam());
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_FALSE(r.grasps.empty());
+  EXPECT_GE(r.grasps[0].touching_fingers.size(), 4u);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kitchen, ExamplePlans,
+                         ::testing::Values("take_ball.xml", "take_mug.xml", "take_bottle.xml"));
+
+TEST(Examples, GlassTwoMetresAwayCannotBeReached) {
+  const Plan plan = load_plan(kExamples + "/failing/glass_far_away.xml");
+  const RunResult r = run_plan(plan);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.behaviors.at(0).outcome.kind, OutcomeKind::CannotReach);
+  EXPECT_NE(r.behaviors.at(0).outcome.reason.find("out of reach (residual 1."), std::string::npos)
+      << r.behaviors.at(0).outcome.reason;
+  EXPECT_FALSE(r.behaviors.at(1).started);
+  EXPECT_NE(r.failure.find("glass_far_away.xml:4: plan/take[glass]/reach: cannot reach"), std::string::npos) << r.failure;
+}
+
+}  // namespace
+}  // namespace prehend
