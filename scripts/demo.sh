@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# Quick start, command 1: install what is missing, build, and run the demo.
+# Quick start, command 1: install what is missing, build, and run the main
+# demo: "take the glass on the table" (examples/take_glass.xml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 prehend=build/cli/prehend
+out=out/take_glass
 
 echo
-echo "== The default virtual human (stature 1.75 m) =="
-"$prehend" body
+echo "== Take the glass on the table =="
+"$prehend" run examples/take_glass.xml --out "$out"
 echo
-echo "== A reach: right wrist in front of the body, fingers forward, palm facing left =="
-"$prehend" ik --target=-0.25,1.1,0.35 --rotation=-90,0,0
+echo "Outputs in $out/:"
+echo "  tracks.csv     time, root transform and every DOF (degrees), one row per tick"
+echo "  animation.bvh  the skeleton and its joint-angle tracks (metres, ZXY degrees)"
+echo "  report.json    behaviours with outcomes, the grasp's contacts, penetration, limit checks"
 echo
-echo "== The same reach for a small hand and body (5th-percentile woman) =="
-"$prehend" ik --stature 1.52 --hand-length 0.165 --hand-breadth 0.069 --target=-0.22,0.95,0.30 --rotation=-90,0,0
-echo
-echo "Full model: $prehend body [--json]; help: $prehend --help"
+echo "More: $prehend --help; other plans in examples/; the body model: $prehend body"

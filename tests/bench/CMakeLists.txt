@@ -17,3 +17,10 @@ target_link_libraries(collision_bench PRIVATE prehend::plans benchmark::benchmar
 target_compile_definitions(collision_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.collision_smoke COMMAND collision_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.collision_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_CollisionPass_TwoHands")
+
+# The take-the-glass plan, simulated without output.
+add_executable(plan_bench plan_bench.cpp)
+target_link_libraries(plan_bench PRIVATE prehend::plans benchmark::benchmark)
+target_compile_definitions(plan_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.plan_smoke COMMAND plan_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_TakeGlass")
