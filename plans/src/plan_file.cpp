@@ -62,15 +62,8 @@ class PlanParser {
   Plan parse(std::string_view text) {
     tinyxml2::XMLDocument doc;
     r_.parse(doc, text);
-    const XMLElement* root = doc.RootElement();
-    if (!root) throw InputError(SourceLocation{r_.file(), 1}, "the document has no root element");
-    if (std::string_view(root->Name()) != "plan")
-      r_.fail(*root, std::string("expected <plan> as the root element, got <") + root->Name() + ">");
+    const XMLElement* root = &r_.root(doc, "plan", kPlanFormatVersion);
     r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit"});
-    const std::string version = r_.required_text(*root, "version");
-    if (version != std::to_string(kPlanFormatVersion))
-      r_.fail(*root, "unsupported plan version '" + version + "' (this program reads version " +
-                         std::to_string(kPlanFormatVersion) + ")");
     Plan plan;
     plan.file = r_.file();
     plan.name = r_.text(*root, "name").value_or("");

@@ -38,15 +38,8 @@ class SceneParser {
   Scene parse(std::string_view text) {
     tinyxml2::XMLDocument doc;
     r_.parse(doc, text);
-    const XMLElement* root = doc.RootElement();
-    if (!root) throw InputError(SourceLocation{r_.file(), 1}, "the document has no root element");
-    if (std::string_view(root->Name()) != "scene")
-      r_.fail(*root, std::string("expected <scene> as the root element, got <") + root->Name() + ">");
+    const XMLElement* root = &r_.root(doc, "scene", kSceneFormatVersion);
     attributes(*root);
-    const std::string version = r_.required_text(*root, "version");
-    if (version != std::to_string(kSceneFormatVersion))
-      r_.fail(*root, "unsupported scene version '" + version + "' (this program reads version " +
-                         std::to_string(kSceneFormatVersion) + ")");
     Scene scene;
     scene.file = r_.file();
     scene.name = r_.text(*root, "name").value_or("");

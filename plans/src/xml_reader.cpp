@@ -17,6 +17,18 @@ void Reader::parse(tinyxml2::XMLDocument& doc, std::string_view text) const {
   throw InputError(SourceLocation{file_, doc.ErrorLineNum()}, "malformed XML: " + what);
 }
 
+const tinyxml2::XMLElement& Reader::root(const tinyxml2::XMLDocument& doc, const char* name, int version) const {
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root) throw InputError(SourceLocation{file_, 1}, "the document has no root element");
+  if (std::string_view(root->Name()) != name)
+    fail(*root, std::string("expected <") + name + "> as the root element, got <" + root->Name() + ">");
+  const std::string v = required_text(*root, "version");
+  if (v != std::to_string(version))
+    fail(*root, "unsupported " + std::string(name) + " version '" + v + "' (this program reads version " +
+                    std::to_string(version) + ")");
+  return *root;
+}
+
 void Reader::check_attributes(const tinyxml2::XMLElement& e, std::initializer_list<std::string_view> allowed) const {
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
     bool ok = false;

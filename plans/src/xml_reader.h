@@ -31,6 +31,10 @@ class Reader {
   /// Parses the document; malformed XML is reported with tinyxml2's line.
   void parse(tinyxml2::XMLDocument& doc, std::string_view text) const;
 
+  /// The root element, checked to be <name version="...">: the format and
+  /// version are the first thing a reader must agree on.
+  const tinyxml2::XMLElement& root(const tinyxml2::XMLDocument& doc, const char* name, int version) const;
+
   /// Every attribute of e must be one of `allowed`.
   void check_attributes(const tinyxml2::XMLElement& e, std::initializer_list<std::string_view> allowed) const;
 
