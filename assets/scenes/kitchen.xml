@@ -35,7 +35,7 @@
   </object>
 
   <object name="pen" mass="15g" friction="0.4">
-    <pose position="-0.02 0.90 0.45"/>
+    <pose position="-0.04 0.90 0.24"/>
     <mesh file="../objects/pen.obj"/>
     <!-- the barrel only (the cone tip is the last 15 mm at +X) -->
     <part name="barrel">
@@ -45,7 +45,7 @@
   </object>
 
   <object name="ball" mass="60g" friction="0.8">
-    <pose position="0.02 0.935 0.29"/>
+    <pose position="0.06 0.935 0.34"/>
     <sphere radius="35mm"/>
   </object>
 

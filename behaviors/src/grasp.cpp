@@ -13,7 +13,9 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
   const GraspType& type = find_grasp_type(p_.type);
+  type_ = type;
   const Body& body = *ctx.actor.body;
+  const HandPostures postures = hand_postures(body, p_.side, type);
   for (int f : type.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
     // The finger's sensors (hand_sensors.h order): three segments, then the tip.
@@ -21,10 +23,13 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
     const SensorId first = hand.first_sensor + 4 * (f - 1);
     for (int k = 0; k < 3; ++k) sensors.emplace_back(first + k, k);
     sensors.emplace_back(first + 3, 2);
-    std::vector<double> closed;
-    for (double deg : type.closed[f - 1]) closed.push_back(deg * detail::kDeg);
+    // This finger's slice of the hand's closed posture.
+    std::size_t first_dof = 0;
+    for (int g = 1; g < f; ++g) first_dof += hand.fingers[g - 1]->dofs.size();
+    const std::vector<double> closed(postures.closed.begin() + first_dof,
+                                     postures.closed.begin() + first_dof + chain.dofs.size());
     fingers_.emplace_back(f, run(ctx, std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed,
-                                                                           sensors, p_.duration)));
+                                                                           sensors, p_.duration, object_)));
   }
 }
 
@@ -52,8 +57,10 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
   const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });
   const bool thumb = std::count(record.touching_fingers.begin(), record.touching_fingers.end(), 1) > 0;
   const int fingers = static_cast<int>(record.touching_fingers.size()) - (thumb ? 1 : 0);
-  // Held when the thumb or the palm opposes at least two touching fingers.
-  if (!((thumb || palm) && fingers >= 2)) {
+  // Held when the thumb or the palm opposes at least two touching fingers;
+  // a pinch, when thumb and index both touch.
+  const bool held = type_.reference == GraspReference::Pinch ? (thumb && fingers >= 1) : ((thumb || palm) && fingers >= 2);
+  if (!held) {
     ctx.actor.grasps.push_back(record);
     return fail(ctx, OutcomeKind::ClosedOnNothing,
                 "the hand closed with " + std::to_string(record.touching_fingers.size()) + " finger(s)" +

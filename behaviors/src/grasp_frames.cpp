@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "prehend/engine/anthropometry.h"
 #include "prehend/engine/hand_sensors.h"
 
 namespace prehend {
@@ -37,8 +38,10 @@ Eigen::Isometry3d palm_frame(const Body& body, char side) {
   return t;
 }
 
-std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
-                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
+namespace {
+
+std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& state, char side,
+                                         const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
   const Eigen::Vector3d centre = world_from_part.translation();
   const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
@@ -120,6 +123,112 @@ std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& sta
   std::vector<GraspTarget> targets;
   for (auto& c : out) targets.push_back(std::move(c.target));
   return targets;
+}
+
+// Pinch (paper 001 §4.3: the midpoint of the thumb and index tips at the
+// part's width): the reference frame's x axis runs from the thumb tip to the
+// index tip, its y axis is the approach (from the wrist towards the
+// fingertips' midpoint); the pinch axis goes across the part, the approach
+// comes from above for parts lying down.
+std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& state, char side,
+                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
+  const HandPostures postures = hand_postures(body, side, type);
+  BodyState rest(body);
+  const auto names = finger_chain_names(side);
+  std::size_t k = 0;
+  for (const std::string& n : names)
+    for (DofId d : body.chain(n).dofs) rest.q[d] = postures.preshape[k++];
+  body.constrain(rest.q);
+  forward_kinematics(body, rest);
+  const JointId wrist = body.chain(std::string(1, side) + "_arm").tip;
+  const Eigen::Isometry3d wrist_from_body = rest.world_from_joint[wrist].inverse();
+  const std::vector<SensorDef> sensors = hand_sensor_layout(body, side);
+  auto tip = [&](int finger) {
+    const SensorDef& s = sensors[4 * (finger - 1) + 3];
+    return Eigen::Vector3d(wrist_from_body * (rest.world_from_joint[s.joint] * s.joint_point));
+  };
+  const Eigen::Vector3d thumb = tip(1), index = tip(2), mid = postures.pinch_point;
+  const Eigen::Vector3d ph = (index - thumb).normalized();
+  Eigen::Vector3d ah = mid - ph.dot(mid) * ph;
+  ah.normalize();
+  Eigen::Isometry3d wrist_from_tool = Eigen::Isometry3d::Identity();
+  wrist_from_tool.translation() = mid;
+  wrist_from_tool.linear().col(0) = ph;
+  wrist_from_tool.linear().col(1) = ah;
+  wrist_from_tool.linear().col(2) = ph.cross(ah);
+
+  const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
+  const Eigen::Vector3d centre = world_from_part.translation(), up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d axis = world_from_part.linear().col(1);
+  if (part.primitive.kind == PrimitiveKind::Box) {
+    // Across the box's thinnest side.
+    int thin = 0;
+    for (int i = 1; i < 3; ++i)
+      if (part.primitive.half_extents[i] < part.primitive.half_extents[thin]) thin = i;
+    axis = world_from_part.linear().col((thin + 1) % 3);
+  }
+  const JointId shoulder = body.joint(std::string(1, side) + "_shoulder");
+  Eigen::Vector3d horizontal = centre - state.world_from_joint[shoulder].translation();
+  horizontal -= horizontal.dot(up) * up;
+  horizontal = horizontal.norm() > 1e-9 ? Eigen::Vector3d(horizontal.normalized()) : Eigen::Vector3d::UnitZ();
+  if (part.primitive.kind == PrimitiveKind::Sphere) axis = up.cross(horizontal).normalized();
+  const bool lying = std::abs(axis.dot(up)) < 0.5;
+  const Eigen::Vector3d preferred_approach = lying ? Eigen::Vector3d(-up) : horizontal;
+  const double half = support_distance(part.primitive, world_from_part.linear().transpose() * axis);
+
+  struct Candidate {
+    double cost;
+    GraspTarget target;
+  };
+  std::vector<Candidate> out;
+  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+  for (int i = 0; i < 24; ++i) {
+    const double theta = i * 15.0 * kDeg;
+    const Eigen::Vector3d p = std::cos(theta) * u + std::sin(theta) * v;  // thumb -> index, across the part
+    for (double phi : {0.0, 25.0, -25.0, 50.0, -50.0}) {
+      const Eigen::Vector3d a = (std::cos(phi * kDeg) * axis.cross(p) + std::sin(phi * kDeg) * axis).normalized();
+      for (double sign : {1.0, -1.0}) {
+        const Eigen::Vector3d approach = sign * a;
+        if (approach.dot(up) > 0.3) continue;  // from below
+        for (double along : {0.0, 0.3, -0.3}) {
+          Eigen::Matrix3d r;
+          r.col(0) = p;
+          r.col(1) = approach;
+          r.col(2) = p.cross(approach);
+          GraspTarget t;
+          t.wrist_from_tool = wrist_from_tool;
+          t.world_from_tool = Eigen::Isometry3d::Identity();
+          t.world_from_tool.linear() = r;
+          // Pinch a little on the hand's side of the axis, so that closing
+          // fingertips do not run into a table the part lies on.
+          const double lift = 0.6 * support_distance(part.primitive, world_from_part.linear().transpose() * (-approach));
+          t.world_from_tool.translation() = centre + along * half * axis - std::min(lift, 0.006) * approach;
+          t.approach = approach;
+          // Thumb nearer the body than the index; approach as preferred.
+          const double cost = std::acos(std::clamp(approach.dot(preferred_approach), -1.0, 1.0)) +
+                              0.3 * (1.0 - p.dot(horizontal)) + 0.3 * std::abs(along);
+          t.cost = cost;
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "pinch across (%.2f, %.2f, %.2f), approaching along (%.2f, %.2f, %.2f) at %+.0f%%",
+                        p.x(), p.y(), p.z(), approach.x(), approach.y(), approach.z(), 100 * along);
+          t.description = buf;
+          out.push_back({cost, t});
+        }
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  std::vector<GraspTarget> targets;
+  for (auto& c : out) targets.push_back(std::move(c.target));
+  return targets;
+}
+
+}  // namespace
+
+std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
+                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
+  return type.reference == GraspReference::Pinch ? pinch_candidates(body, state, side, object, part, type)
+                                                 : palm_candidates(body, state, side, object, part, type);
 }
 
 }  // namespace prehend

@@ -18,14 +18,6 @@ inline std::vector<DofId> finger_dofs(const Hand& hand) {
   return dofs;
 }
 
-/// A per-finger posture table (degrees) as radians in finger_dofs() order.
-inline std::vector<double> posture(const std::array<std::vector<double>, 5>& table) {
-  std::vector<double> out;
-  for (const auto& finger : table)
-    for (double deg : finger) out.push_back(deg * kDeg);
-  return out;
-}
-
 /// The scene object an id names, or null.
 inline const SceneObject* scene_object(const BehaviorContext& ctx, ObjectId id) {
   return id >= 0 && id < static_cast<int>(ctx.scene.objects.size()) ? &ctx.scene.objects[id] : nullptr;

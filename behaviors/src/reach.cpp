@@ -9,22 +9,26 @@ namespace prehend {
 namespace {
 
 // Checks postures of the hand against the scene without moving anything:
-// clear when no sensor touches another object and none is deeper than the
-// tolerance in the target (paper 001 §4.3: a collision-free grasp position).
+// clear when no sensor is deeper than the tolerance in anything and none
+// touches an object other than the target or a support (fingers may rest on
+// the table), paper 001 §4.3: a collision-free grasp position.
 class ClearanceCheck {
  public:
   ClearanceCheck(BehaviorContext& ctx, const Hand& hand, ObjectId target)
       : ctx_(ctx), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
         fingers_(detail::finger_dofs(hand)) {}
 
-  bool clear(const Eigen::VectorXd& q, const std::vector<double>& finger_values) {
+  /// `resting`: the hand may touch a support within the tolerance (at the
+  /// grasp itself); on the way there it may not.
+  bool clear(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
     scratch_.q = q;
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
     ctx_.actor.body->constrain(scratch_.q);
     forward_kinematics(*ctx_.actor.body, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
     for (const SensorContact& c : contacts_)
-      if (c.object != target_ || c.state == ContactState::Collide) {
+      if (c.state == ContactState::Collide ||
+          (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support))) {
         if (std::getenv("PREHEND_DEBUG_REACH"))
           std::fprintf(stderr, "blocked: %s in %s depth %.1f mm\n", ctx_.world.sensor(c.sensor).name.c_str(),
                        ctx_.world.object_name(c.object).c_str(), c.depth * 1e3);
@@ -60,7 +64,11 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const std::vector<double> wide = detail::posture(type.wide), preshape = detail::posture(type.preshape);
+  const HandPostures postures = hand_postures(body, p_.side, type);
+  const std::vector<double>& wide = postures.wide;
+  const std::vector<double>& preshape = postures.preshape;
+  std::vector<double> current;
+  for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(p_.object));
   IkOptions plan;
   plan.max_attempts = 6;
@@ -127,9 +135,12 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
         continue;
       }
       ++blocked_path;
-      // The way there, sampled (with the lean already done, the conservative
-      // side): raise a via point above the pre-grasp pose until the open
-      // hand passes clear of everything.
+      // The way there, sampled as it will run: the trunk leans along with
+      // the hand's progress (both follow the same minimum-jerk profile), the
+      // fingers go from their current posture to wide, then to the pre-shape
+      // on the approach. Raise a via point above the pre-grasp pose until the
+      // open hand passes clear of everything. A sample the arm cannot follow
+      // fails too: the hand would leave the path there.
       const Eigen::Isometry3d from = ik.tool_pose(now, now.q);
       for (double lift : {0.0, 0.06, 0.12, 0.2}) {
         std::vector<Eigen::Isometry3d> way;
@@ -139,25 +150,49 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
           way.push_back(via);
         }
         way.push_back(pre);
-        Eigen::VectorXd qs = state.q;
-        bool ok = true;
+        way.push_back(c.world_from_tool);
+        double total = 0.0;
         Eigen::Isometry3d last = from;
         for (const Eigen::Isometry3d& w : way) {
-          for (int k = 1; k <= 6 && ok; ++k) {
-            const IkResult r = ik.solve(state, lerp(last, w, k / 6.0), qs, track);
-            ok = r.converged() ? check.clear(qs, wide) : true;  // an unfollowed sample is judged by its neighbours
-          }
+          const PoseError e = pose_error(last, w);
+          total += e.position + 0.01 * e.orientation;
           last = w;
         }
-        // The approach itself, with the fingers going from wide to the pre-shape.
-        for (int k = 1; k < 6 && ok; ++k) {
-          std::vector<double> fingers(wide.size());
-          for (std::size_t f = 0; f < wide.size(); ++f) fingers[f] = wide[f] + k / 6.0 * (preshape[f] - wide[f]);
-          const IkResult r = ik.solve(state, lerp(pre, c.world_from_tool, k / 6.0), qs, track);
-          ok = r.converged() ? check.clear(qs, fingers) : true;
+        Eigen::VectorXd qs = now.q;
+        BodyState base = now;
+        bool ok = true;
+        double done = 0.0;
+        last = from;
+        for (std::size_t leg = 0; leg < way.size() && ok; ++leg) {
+          const PoseError e = pose_error(last, way[leg]);
+          const double length = e.position + 0.01 * e.orientation;
+          const bool approach = leg + 1 == way.size();
+          const int samples = approach ? 6 : 24;
+          for (int k = 1; k <= samples && ok; ++k) {
+            const double f = total > 0.0 ? (done + length * k / samples) / total : 1.0;
+            for (DofId d : spine) base.q[d] = now.q[d] + f * (state.q[d] - now.q[d]);
+            forward_kinematics(body, base);
+            for (DofId d : spine) qs[d] = base.q[d];
+            const IkResult r = ik.solve(base, lerp(last, way[leg], double(k) / samples), qs, track);
+            if (!r.converged()) {
+              ok = false;
+            } else if (approach) {
+              std::vector<double> fingers(wide.size());
+              for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = wide[i] + double(k) / samples * (preshape[i] - wide[i]);
+              ok = check.clear(qs, fingers, k == samples);
+            } else {
+              // The fingers are somewhere between their current posture and wide.
+              for (double blend : {0.0, 0.35, 0.7, 1.0}) {
+                std::vector<double> fingers(wide.size());
+                for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = current[i] + blend * (wide[i] - current[i]);
+                ok = ok && check.clear(qs, fingers, false);
+              }
+            }
+          }
+          done += length;
+          last = way[leg];
         }
         if (!ok) continue;
-        way.push_back(c.world_from_tool);
         path = way;
         target_ = c;
         leaned = lean;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace prehend {
 
@@ -116,6 +117,8 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   track.max_attempts = 1;
   q_ = ctx.state.q;
   last_ = ik_.solve(ctx.state, pose_at(progress_), q_, track);
+  if (!last_.converged() && std::getenv("PREHEND_DEBUG_REACH"))
+    std::fprintf(stderr, "%s t=%.3f: %s\n", name().c_str(), ctx.time, last_.describe().c_str());
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
   if (tau >= 1.0) {
     const bool close_enough = last_.position_error <= accept_position_ && last_.orientation_error <= accept_orientation_;
@@ -128,13 +131,14 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
 
 CloseFingerProgram::CloseFingerProgram(std::string name, const Body& body, const Chain& finger,
                                        std::vector<double> closed, std::vector<std::pair<SensorId, int>> sensors,
-                                       double duration, int priority)
+                                       double duration, ObjectId target, int priority)
     : MotorProgram(std::move(name), finger.dofs, priority),
       body_(body),
       finger_(finger),
       closed_(std::move(closed)),
       sensors_(std::move(sensors)),
       duration_(std::max(duration, 1e-3)),
+      target_(target),
       scratch_(body) {
   for (const auto& s : sensors_) sensor_ids_.push_back(s.first);
   for (DofId d : dofs_) {
@@ -215,7 +219,7 @@ void CloseFingerProgram::sense(const MotorContext& ctx) {
   touching_.clear();
   for (const SensorContact& c : ctx.world.contacts()) {
     for (const auto& [sensor, joint] : sensors_) {
-      if (c.sensor != sensor) continue;
+      if (c.sensor != sensor || (target_ >= 0 && c.object != target_)) continue;
       touched_ = true;
       if (std::find(touching_.begin(), touching_.end(), c.object) == touching_.end()) touching_.push_back(c.object);
       // The touching segment and everything proximal to it stop.

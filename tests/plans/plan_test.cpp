@@ -47,6 +47,7 @@ TEST(PlanFile, TakeExpandsToReachGraspLift) {
   EXPECT_EQ(take.children[0].param("part").text, "body");  // the glass's first part
   EXPECT_EQ(take.children[0].param("hand").text, "right");
   EXPECT_NE(take.note.find("auto: right hand"), std::string::npos) << take.note;
+  EXPECT_NE(take.note.find("auto: cylindrical"), std::string::npos) << take.note;
   EXPECT_DOUBLE_EQ(take.children[2].param("height").number, 0.1);
   EXPECT_EQ(p.human, "alice");
 }
@@ -87,7 +88,7 @@ TEST(PlanFile, BadHand) { expect_error("<take object=\"glass\" hand=\"third\"/>"
 
 TEST(PlanFile, BothHandsNotYet) { expect_error("<take object=\"glass\" hand=\"both\"/>", 2, "hand='both' (two-handed grasps) is not supported yet"); }
 
-TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: cylindrical)"); }
+TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: cylindrical, pinch)"); }
 
 TEST(PlanFile, DurationWithAWrongUnit) {
   expect_error("<wait duration=\"3 kg\"/>", 2, "attribute 'duration': expected a duration, got '3 kg' (kg is a unit of mass)");
@@ -243,6 +244,20 @@ TEST_P(ExamplePlans, SucceedWithoutPenetrationOrLimitViolations) {
 
 INSTANTIATE_TEST_SUITE_P(Kitchen, ExamplePlans,
                          ::testing::Values("take_ball.xml", "take_mug.xml", "take_bottle.xml"));
+
+TEST(Examples, PinchThePen) {
+  const Plan plan = load_plan(kExamples + "/pinch_pen.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), 1u);
+  EXPECT_EQ(r.grasps[0].type, "pinch");
+  EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));  // thumb and index only
+  for (const GraspContact& c : r.grasps[0].contacts) EXPECT_NE(c.finger, 0) << "the palm must not touch in a pinch";
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+  EXPECT_NEAR(r.recording.frames.back().objects[4].translation().y() - r.recording.frames.front().objects[4].translation().y(),
+              0.08, 0.01);  // lifted 8 cm
+}
 
 TEST(Examples, GlassTwoMetresAwayCannotBeReached) {
   const Plan plan = load_plan(kExamples + "/failing/glass_far_away.xml");

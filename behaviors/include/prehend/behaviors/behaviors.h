@@ -54,6 +54,7 @@ class GraspBehavior : public Behavior {
   void on_start(BehaviorContext& ctx) override;
   void on_update(BehaviorContext& ctx) override;
   Params p_;
+  GraspType type_;
   ObjectId object_ = -1;
   std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
 };

@@ -11,7 +11,17 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "prehend/engine/body.h"
+
 namespace prehend {
+
+/// Where the hand's reference frame sits (paper 001 §4.3).
+enum class GraspReference {
+  Palm,   ///< on the palm's surface: wraps, the palm against the part
+  Pinch,  ///< midway between the thumb and index fingertips, across the part
+};
 
 struct GraspType {
   std::string name;
@@ -25,7 +35,19 @@ struct GraspType {
   std::array<std::vector<double>, 5> preshape;  ///< at the end of the reach
   std::array<std::vector<double>, 5> closed;    ///< end of each finger's closing path
   double palm_clearance = 0.003;  ///< m between the palm and the part's surface at the end of the reach
+  GraspReference reference = GraspReference::Palm;
 };
+
+/// A grasp type's postures for one hand, in radians, in the order of the
+/// hand's finger DOFs (thumb first, each chain in DOF order). For a pinch the
+/// thumb's closed posture is solved (finger CCD, paper 002 §4.4) so that its
+/// tip meets the index fingertip of this hand, whatever its size.
+struct HandPostures {
+  std::vector<double> wide, preshape, closed;
+  /// Pinch: where the closed thumb and index tips meet, in the wrist's frame (m).
+  Eigen::Vector3d pinch_point = Eigen::Vector3d::Zero();
+};
+HandPostures hand_postures(const Body& body, char side, const GraspType& type);
 
 /// Throws InputError naming the known types when `name` is unknown.
 const GraspType& find_grasp_type(std::string_view name);

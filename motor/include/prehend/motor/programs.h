@@ -101,8 +101,11 @@ class CloseFingerProgram : public MotorProgram {
   /// distal ones go on; a step that would put a sensor deeper than the
   /// tolerance is shortened by bisection (paper 001 §4.3 dichotomy), so no
   /// segment ends inside an object deeper than the tolerance.
+  /// Only touching `target` (or anything, when -1) stops joints; other
+  /// objects (the table under a pinched pen) only bound the closing.
   CloseFingerProgram(std::string name, const Body& body, const Chain& finger, std::vector<double> closed,
-                     std::vector<std::pair<SensorId, int>> sensors, double duration, int priority = priority::kGrasp);
+                     std::vector<std::pair<SensorId, int>> sensors, double duration, ObjectId target = -1,
+                     int priority = priority::kGrasp);
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
   void sense(const MotorContext& ctx) override;
@@ -123,6 +126,7 @@ class CloseFingerProgram : public MotorProgram {
   std::vector<std::pair<SensorId, int>> sensors_;
   std::vector<SensorId> sensor_ids_;
   double duration_;
+  ObjectId target_;
   std::vector<double> c_, next_;  // closing parameter per chain joint, 0..1
   std::vector<bool> frozen_;     // per chain joint
   bool touched_ = false;
