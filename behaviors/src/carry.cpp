@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -39,6 +40,14 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
                                              p_.duration, priority::kMove, false);
   move->accept_within(0.015, 10.0 * detail::kDeg);
   move_ = run(ctx, std::move(move));
+  // Lifting straightens a trunk that leant forward to reach, halfway.
+  if (p_.offset.y() > 0.0) {
+    std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
+    std::vector<double> half;
+    for (DofId d : spine) half.push_back(0.5 * ctx.actor.state->q[d]);
+    if (std::abs(half[0]) + std::abs(half[1]) > 1e-6)
+      run(ctx, MoveJointsProgram::to("straighten", spine, half, p_.duration, priority::kPosture));
+  }
 }
 
 void CarryBehavior::on_update(BehaviorContext& ctx) {
@@ -95,13 +104,26 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
     if (!ctx.actor.motor->program(open_)->running()) succeed(ctx);
     return;
   }
+  // Down when the object touches a support, or the fingers holding it do
+  // (a hand wrapped low round a mug meets the table first).
   bool on_support = false;
   for (const ObjectContact& c : ctx.world.object_contacts())
     on_support = on_support || (c.held == held_ && ctx.scene.objects[c.other].support);
+  for (const SensorContact& c : ctx.world.contacts())
+    on_support = on_support || (c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21 &&
+                                ctx.scene.objects[c.object].support);
   MotorProgram* lower = ctx.actor.motor->program(lower_);
   if (on_support) {
     lower->halt("touched the support");
     open_ = let_go(ctx, hand, 0.5, [&](auto program) { return run(ctx, std::move(program)); });
+    // Rise a little while opening, so that fingers wrapped low round the
+    // object do not open into the support.
+    Eigen::Isometry3d up = wrist_pose(ctx, hand);
+    up.translation().y() += 0.02;
+    auto rise = std::make_unique<ReachProgram>("rise", *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
+                                               std::vector<Eigen::Isometry3d>{up}, 0.5, priority::kMove, false);
+    rise->accept_within(0.02, 10.0 * detail::kDeg);
+    run(ctx, std::move(rise));
     return;
   }
   if (lower->status() != ProgramStatus::Running)

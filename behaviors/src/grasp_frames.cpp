@@ -89,7 +89,7 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
     // Along the axis: the middle, then higher and lower (a hand low on a
     // standing glass meets the table with its little finger).
     const double half = support_distance(part.primitive, part_from_world * axis);
-    for (double along : {0.0, 0.15, -0.15, 0.3, 0.45}) {
+    for (double along : {0.0, 0.15, -0.15, 0.3, 0.45, -0.6, -0.8}) {
     const Eigen::Vector3d palm = centre + along * half * axis - distance * n;
     for (double tilt : {0.0, -10.0, 10.0, -20.0, 20.0, -30.0, 30.0, -40.0, 40.0}) {
       for (double sign : {1.0, -1.0}) {

@@ -85,10 +85,10 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   std::vector<Eigen::Isometry3d> path;
   double leaned = 0.0;
   // Candidates of every lean, most natural first; leaning costs a little.
-  constexpr double kLeans[] = {0.0, 10.0, 20.0};
+  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
   std::vector<BodyState> leaned_states;
   std::vector<std::pair<GraspTarget, int>> candidates;
-  for (int l = 0; l < 3; ++l) {
+  for (int l = 0; l < 5; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
     body.constrain(state.q);
