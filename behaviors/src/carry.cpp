@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
 
@@ -89,6 +90,7 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
     }
   }
   const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.005) : p_.max_drop;
+  support_top_ = top;
   Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   goal.translation().y() -= drop;
   // No reachability check up front: the descent goes as far as the arm
@@ -98,10 +100,30 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
                                                    p_.duration, priority::kMove, false));
 }
 
+void PlaceBehavior::settle(BehaviorContext& ctx) {
+  // The object settles onto the support: without dynamics, its lowest
+  // point is put on the support's top (it keeps its tilt; standing it upright
+  // would push it into the fingers that just let go).
+  if (support_top_ <= -1e9) return;
+  {
+    Eigen::Isometry3d pose = ctx.world.object_pose(held_);
+    const Eigen::AlignedBox3d local = ctx.scene.objects[held_].local_bounds();
+    double bottom = 1e9;
+    for (int c = 0; c < 8; ++c)
+      bottom = std::min(bottom, (pose * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).y());
+    if (std::abs(bottom - support_top_) < 0.02) pose.translation().y() -= bottom - support_top_;
+    ctx.world.set_object_pose(held_, pose);
+  }
+}
+
 void PlaceBehavior::on_update(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   if (open_ >= 0) {
-    if (!ctx.actor.motor->program(open_)->running()) succeed(ctx);
+    // Once the hand is open and clear, the object settles.
+    if (!ctx.actor.motor->program(open_)->running()) {
+      settle(ctx);
+      succeed(ctx);
+    }
     return;
   }
   // Down when the object touches a support, or the fingers holding it do

@@ -241,6 +241,13 @@ void CollisionWorld::detach(ObjectId object) {
   a = Attachment{};
 }
 
+void CollisionWorld::set_object_pose(ObjectId object, const Eigen::Isometry3d& pose) {
+  if (attachments_.at(object).active) throw InputError("object '" + object_name(object) + "' is held; detach it first");
+  Impl::Body& b = *impl_->objects[object];
+  b.exact.setWorldTransform(bt(pose));
+  impl_->world.updateSingleAabb(&b.exact);
+}
+
 bool CollisionWorld::is_attached(ObjectId object) const { return attachments_.at(object).active; }
 
 void CollisionWorld::detect() {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -225,7 +226,11 @@ TEST(Examples, MoveTheGlassAndPutItDown) {
   const Eigen::Vector3d start = r.recording.frames.front().objects[1].translation();
   const Eigen::Vector3d end = r.recording.frames.back().objects[1].translation();
   EXPECT_NEAR(end.x() - start.x(), 0.15, 0.015);  // moved 15 cm to the left
-  EXPECT_NEAR(end.y(), 0.90, 0.003);              // standing on the counter again
+  // Standing on the counter again: its lowest rim point on the top, tilted a few degrees at most.
+  const Eigen::Matrix3d tilt = r.recording.frames.back().objects[1].linear();
+  EXPECT_GT(tilt(1, 1), std::cos(10.0 * 3.14159265358979 / 180.0));
+  const double rim = 0.036 * std::sqrt(1.0 - tilt(1, 1) * tilt(1, 1));  // how far the rim's lowest point is below the origin
+  EXPECT_NEAR(end.y() - rim, 0.90, 0.001);
   EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }

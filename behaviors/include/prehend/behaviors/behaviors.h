@@ -109,6 +109,8 @@ class PlaceBehavior : public Behavior {
   Params p_;
   ProgramId lower_ = -1, open_ = -1;
   ObjectId held_ = -1;
+  double support_top_ = -1e9;  // m, the top of the support under the object
+  void settle(BehaviorContext& ctx);
 };
 
 /// Back to the rest posture of the arm and hand.

@@ -97,6 +97,8 @@ class CollisionWorld {
   /// reported by detect().
   void attach(ObjectId object, int human, JointId joint, const BodyState& state);
   void detach(ObjectId object);
+  /// Puts a free object somewhere else (an object set down settles onto its support).
+  void set_object_pose(ObjectId object, const Eigen::Isometry3d& world_from_object);
   bool is_attached(ObjectId object) const;
 
   /// One collision pass.
