@@ -71,7 +71,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(p_.object));
   IkOptions plan;
-  plan.max_attempts = 6;
+  plan.max_attempts = 3;
   IkOptions track;
   track.max_attempts = 1;
 

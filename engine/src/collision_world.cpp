@@ -19,6 +19,8 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <tuple>
 
 #include "prehend/engine/error.h"
@@ -64,6 +66,39 @@ std::unique_ptr<btCollisionShape> primitive_shape(const Primitive& p) {
   return s;
 }
 
+// Bullet's shapes for one mesh: the triangle BVH (for the sensors) and the
+// convex hull (for a held object against the others). Building them takes
+// milliseconds, so worlds made from the same scene share them: the cache
+// keeps them as long as somebody else (a Scene) still holds the mesh.
+// Shapes are immutable once built.
+struct MeshShapes {
+  std::shared_ptr<const TriangleMesh> mesh;  // keeps the key alive
+  btTriangleMesh triangles{true, false};
+  std::unique_ptr<btBvhTriangleMeshShape> bvh;
+  btConvexHullShape hull;
+};
+
+std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh>& mesh) {
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*, std::shared_ptr<MeshShapes>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  // Forget meshes nobody but the cache holds any more.
+  for (auto it = cache.begin(); it != cache.end();)
+    it = it->second->mesh.use_count() == 1 && it->second.use_count() == 1 ? cache.erase(it) : std::next(it);
+  if (auto it = cache.find(mesh.get()); it != cache.end()) return it->second;
+  auto shapes = std::make_shared<MeshShapes>();
+  shapes->mesh = mesh;
+  for (const auto& t : mesh->triangles)
+    shapes->triangles.addTriangle(bt(mesh->vertices[t[0]]), bt(mesh->vertices[t[1]]), bt(mesh->vertices[t[2]]));
+  shapes->bvh = std::make_unique<btBvhTriangleMeshShape>(&shapes->triangles, true);
+  for (const auto& v : mesh->vertices) shapes->hull.addPoint(bt(v), false);
+  shapes->hull.recalcLocalAabb();
+  shapes->hull.optimizeConvexHull();
+  shapes->hull.setMargin(kShapeMargin);
+  cache[mesh.get()] = shapes;
+  return shapes;
+}
+
 }  // namespace
 
 const char* to_string(ContactState state) {
@@ -87,9 +122,10 @@ const char* to_string(ContactEventKind kind) {
 
 struct CollisionWorld::Impl {
   struct Body {
-    std::unique_ptr<btTriangleMesh> triangles;      // mesh data (meshes only)
-    std::unique_ptr<btCollisionShape> shape;        // exact shape
-    std::unique_ptr<btCollisionShape> proxy_shape;  // convex hull (meshes only)
+    std::shared_ptr<MeshShapes> mesh;               // meshes only, shared between worlds
+    std::unique_ptr<btCollisionShape> primitive;    // primitives only
+    btCollisionShape* shape = nullptr;              // exact shape
+    btCollisionShape* proxy_shape = nullptr;        // convex: the hull of a mesh, or the primitive
     btCollisionObject exact;
     btCollisionObject proxy;                        // in the world only while held
     std::string name;
@@ -114,27 +150,20 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     auto body = std::make_unique<Impl::Body>();
     body->name = o.name;
     if (const auto* prim = std::get_if<Primitive>(&o.shape)) {
-      body->shape = primitive_shape(*prim);
+      body->primitive = primitive_shape(*prim);
+      body->shape = body->proxy_shape = body->primitive.get();
     } else {
-      const TriangleMesh& mesh = *std::get<std::shared_ptr<const TriangleMesh>>(o.shape);
-      body->triangles = std::make_unique<btTriangleMesh>(true, false);
-      for (const auto& t : mesh.triangles)
-        body->triangles->addTriangle(bt(mesh.vertices[t[0]]), bt(mesh.vertices[t[1]]), bt(mesh.vertices[t[2]]));
-      body->shape = std::make_unique<btBvhTriangleMeshShape>(body->triangles.get(), true);
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : mesh.vertices) hull->addPoint(bt(v), false);
-      hull->recalcLocalAabb();
-      hull->optimizeConvexHull();
-      hull->setMargin(kShapeMargin);
-      body->proxy_shape = std::move(hull);
+      body->mesh = mesh_shapes(std::get<std::shared_ptr<const TriangleMesh>>(o.shape));
+      body->shape = body->mesh->bvh.get();
+      body->proxy_shape = &body->mesh->hull;
     }
-    body->exact.setCollisionShape(body->shape.get());
+    body->exact.setCollisionShape(body->shape);
     body->exact.setWorldTransform(bt(o.world_from_object));
     body->exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
     body->exact.setActivationState(ISLAND_SLEEPING);
     body->exact.setUserIndex(kRoleObject);
     body->exact.setUserIndex2(static_cast<int>(i));
-    body->proxy.setCollisionShape(body->proxy_shape ? body->proxy_shape.get() : body->shape.get());
+    body->proxy.setCollisionShape(body->proxy_shape);
     body->proxy.setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
     body->proxy.setUserIndex(kRoleProxy);
     body->proxy.setUserIndex2(static_cast<int>(i));
