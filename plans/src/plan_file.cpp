@@ -216,7 +216,7 @@ class PlanParser {
       ParamValue& type = n.params.at("type");
       if (type.text == "auto") {
         type.text = "cylindrical";
-        n.note += std::string(n.note.empty() ? "" : "; ") + "auto: cylindrical grasp (the only type so far)";
+        n.note += std::string(n.note.empty() ? "" : "; ") + "auto: cylindrical grasp (the default until automatic grasp choice)";
       }
       try {
         (void)find_grasp_type(type.text);
