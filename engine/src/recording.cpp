@@ -110,7 +110,7 @@ void write_bvh(const std::string& path, const Body& body, const Recording& recor
   };
   joint(0, 0);
   out += "MOTION\nFrames: " + std::to_string(recording.frames.size()) + "\n";
-  append(out, "Frame Time: %.6f\n", recording.frame_time);
+  append(out, "Frame Time: %.9f\n", recording.frame_time);  // 9 digits: 120 Hz stays 120.000000 Hz
   for (const RecordedFrame& f : recording.frames) {
     // The root carries where the body stands; every other joint its own rotation.
     const Eigen::Isometry3d root = f.world_from_body * Eigen::Translation3d(body.offset(0));

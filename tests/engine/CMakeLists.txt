@@ -6,8 +6,10 @@ add_executable(engine_tests
   arm_ik_test.cpp
   finger_ik_test.cpp
   collision_world_test.cpp
+  recording_test.cpp
 )
-target_link_libraries(engine_tests PRIVATE prehend::engine GTest::gtest_main)
+find_package(assimp REQUIRED)
+target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
 
