@@ -45,13 +45,6 @@ ordered_json primitive_json(const Primitive& p) {
 
 ordered_json box_json(const Eigen::AlignedBox3d& b) { return {{"min", vec(b.min())}, {"max", vec(b.max())}}; }
 
-Eigen::AlignedBox3d world_bounds(const SceneObject& o) {
-  const Eigen::AlignedBox3d local = o.local_bounds();
-  Eigen::AlignedBox3d out;
-  for (int c = 0; c < 8; ++c) out.extend(o.world_from_object * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  return out;
-}
-
 ordered_json scene_json(const Scene& s) {
   ordered_json out;
   out["name"] = s.name;
@@ -72,7 +65,7 @@ ordered_json scene_json(const Scene& s) {
     j["friction"] = o.friction;
     j["support"] = o.support;
     j["local_bounds"] = box_json(o.local_bounds());
-    j["world_bounds"] = box_json(world_bounds(o));
+    j["world_bounds"] = box_json(transformed_bounds(o.local_bounds(), o.world_from_object));
     ordered_json parts = ordered_json::array();
     for (const GraspPart& p : o.parts) {
       ordered_json pj{{"name", p.name}, {"primitive", primitive_json(p.primitive)}, {"pose", pose_json(p.object_from_part)},

@@ -28,19 +28,28 @@ ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::f
                                    hand_postures(*ctx.actor.body, hand.side, type).preshape, duration));
 }
 
+// The wrist moved by `offset` (world) along a straight line, keeping its
+// orientation. Not checked up front: the arm follows as far as it can, and
+// ending within `accept` (m, rad) of the goal counts as getting there.
+std::unique_ptr<ReachProgram> move_wrist(const BehaviorContext& ctx, const Hand& hand, std::string name,
+                                         const Eigen::Vector3d& offset, double duration, double accept_position,
+                                         double accept_orientation) {
+  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
+  goal.translation() += offset;
+  auto p = std::make_unique<ReachProgram>(std::move(name), *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
+                                          std::vector<Eigen::Isometry3d>{goal}, duration, priority::kMove, false);
+  p->accept_within(accept_position, accept_orientation);
+  return p;
+}
+
 }  // namespace
 
 void CarryBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, std::string(p_.side == 'l' ? "left" : "right") + " hand holds nothing");
-  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
-  goal.translation() += p_.offset;
   // Carrying a little short of the goal is no failure: within 1.5 cm and 10 deg.
-  auto move = std::make_unique<ReachProgram>(type() + " " + ctx.world.object_name(*hand.held), *ctx.actor.body, *hand.arm,
-                                             Eigen::Isometry3d::Identity(), std::vector<Eigen::Isometry3d>{goal},
-                                             p_.duration, priority::kMove, false);
-  move->accept_within(0.015, 10.0 * detail::kDeg);
-  move_ = run(ctx, std::move(move));
+  move_ = run(ctx, move_wrist(ctx, hand, type() + " " + ctx.world.object_name(*hand.held), p_.offset, p_.duration,
+                              0.015, 10.0 * detail::kDeg));
   // Lifting straightens a trunk that leant forward to reach, halfway.
   if (p_.offset.y() > 0.0) {
     std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
@@ -74,30 +83,18 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   held_ = *hand.held;
   // Aim a little below the highest support under the object, so that the
   // minimum-jerk descent is slow when it touches.
-  const Eigen::Isometry3d pose = ctx.world.object_pose(held_);
   const SceneObject& held = ctx.scene.objects[held_];
-  double bottom = 1e9;
-  const Eigen::AlignedBox3d local = held.local_bounds();
-  for (int c = 0; c < 8; ++c)
-    bottom = std::min(bottom, (pose * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).y());
-  double top = -1e9;
+  const double bottom = transformed_bounds(held.local_bounds(), ctx.world.object_pose(held_)).min().y();
+  double top = -1e9;  // the highest support top below the object
   for (const SceneObject& o : ctx.scene.objects) {
     if (!o.support) continue;
-    const Eigen::AlignedBox3d b = o.local_bounds();
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3d p = o.world_from_object * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
-      if (p.y() <= bottom + 1e-3) top = std::max(top, p.y());
-    }
+    const double support = transformed_bounds(o.local_bounds(), o.world_from_object).max().y();
+    if (support <= bottom + 1e-3) top = std::max(top, support);
   }
   const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.005) : p_.max_drop;
   support_top_ = top;
-  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
-  goal.translation().y() -= drop;
-  // No reachability check up front: the descent goes as far as the arm
-  // follows and ends on touching the support.
-  lower_ = run(ctx, std::make_unique<ReachProgram>("lower " + held.name, *ctx.actor.body, *hand.arm,
-                                                   Eigen::Isometry3d::Identity(), std::vector<Eigen::Isometry3d>{goal},
-                                                   p_.duration, priority::kMove, false));
+  // The descent goes as far as the arm follows and ends on touching the support.
+  lower_ = run(ctx, move_wrist(ctx, hand, "lower " + held.name, Eigen::Vector3d(0, -drop, 0), p_.duration, 0.0, 0.0));
 }
 
 void PlaceBehavior::settle(BehaviorContext& ctx) {
@@ -107,10 +104,7 @@ void PlaceBehavior::settle(BehaviorContext& ctx) {
   if (support_top_ <= -1e9) return;
   {
     Eigen::Isometry3d pose = ctx.world.object_pose(held_);
-    const Eigen::AlignedBox3d local = ctx.scene.objects[held_].local_bounds();
-    double bottom = 1e9;
-    for (int c = 0; c < 8; ++c)
-      bottom = std::min(bottom, (pose * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).y());
+    const double bottom = transformed_bounds(ctx.scene.objects[held_].local_bounds(), pose).min().y();
     if (std::abs(bottom - support_top_) < 0.02) pose.translation().y() -= bottom - support_top_;
     ctx.world.set_object_pose(held_, pose);
   }
@@ -140,12 +134,7 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
     open_ = let_go(ctx, hand, 0.5, [&](auto program) { return run(ctx, std::move(program)); });
     // Rise a little while opening, so that fingers wrapped low round the
     // object do not open into the support.
-    Eigen::Isometry3d up = wrist_pose(ctx, hand);
-    up.translation().y() += 0.02;
-    auto rise = std::make_unique<ReachProgram>("rise", *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
-                                               std::vector<Eigen::Isometry3d>{up}, 0.5, priority::kMove, false);
-    rise->accept_within(0.02, 10.0 * detail::kDeg);
-    run(ctx, std::move(rise));
+    run(ctx, move_wrist(ctx, hand, "rise", Eigen::Vector3d(0, 0.02, 0), 0.5, 0.02, 10.0 * detail::kDeg));
     return;
   }
   if (lower->status() != ProgramStatus::Running)
@@ -159,14 +148,9 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   // what it was near; then the joints go to the rest posture.
   Hand& hand = ctx.actor.hand(p_.side);
   const BodyState& state = *ctx.actor.state;
-  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);
-  goal.translation() += 0.25 * back + Eigen::Vector3d(0, 0.05, 0);
-  auto withdraw = std::make_unique<ReachProgram>("withdraw", *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
-                                                 std::vector<Eigen::Isometry3d>{goal}, 0.4 * p_.duration,
-                                                 priority::kMove, false);
-  withdraw->accept_within(1.0, 3.2);  // as far back as the arm goes
-  move_ = run(ctx, std::move(withdraw));
+  // As far back as the arm goes: any end is accepted.
+  move_ = run(ctx, move_wrist(ctx, hand, "withdraw", 0.25 * back + Eigen::Vector3d(0, 0.05, 0), 0.4 * p_.duration, 1.0, 3.2));
 }
 
 void RetractBehavior::on_update(BehaviorContext& ctx) {

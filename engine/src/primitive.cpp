@@ -111,4 +111,10 @@ Eigen::AlignedBox3d shape_bounds(const Shape& shape) {
   return std::get<std::shared_ptr<const TriangleMesh>>(shape)->bounds();
 }
 
+Eigen::AlignedBox3d transformed_bounds(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& pose) {
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c) out.extend(pose * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  return out;
+}
+
 }  // namespace prehend

@@ -54,4 +54,7 @@ using Shape = std::variant<Primitive, std::shared_ptr<const TriangleMesh>>;
 /// Axis-aligned bounds of a shape in its own frame.
 Eigen::AlignedBox3d shape_bounds(const Shape& shape);
 
+/// The axis-aligned box around `box` placed at `pose` (its 8 corners moved).
+Eigen::AlignedBox3d transformed_bounds(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& pose);
+
 }  // namespace prehend
