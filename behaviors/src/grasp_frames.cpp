@@ -30,6 +30,19 @@ double support_distance(const Primitive& p, const Eigen::Vector3d& d) {
 
 }  // namespace
 
+std::string GraspTarget::describe() const {
+  char buf[200];
+  const Eigen::Vector3d& a = approach;
+  if (pinch)
+    std::snprintf(buf, sizeof buf, "pinch across (%.2f, %.2f, %.2f), approaching along (%.2f, %.2f, %.2f) at %+.0f%%",
+                  across.x(), across.y(), across.z(), a.x(), a.y(), a.z(), 100 * along);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "palm facing (%.2f, %.2f, %.2f) at %+.0f%% of the half length, thumb %s the axis, tilted %+.0f deg", a.x(),
+                  a.y(), a.z(), 100 * along, thumb_along_axis ? "along" : "against", tilt);
+  return buf;
+}
+
 Eigen::Isometry3d palm_frame(const Body& body, char side) {
   const SensorDef palm = hand_sensor_layout(body, side).back();
   const double normal = side == 'l' ? -1.0 : 1.0;
@@ -107,10 +120,9 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
         t.world_from_tool.linear() = r;
         t.world_from_tool.translation() = palm;
         t.approach = n;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "palm facing (%.2f, %.2f, %.2f) at %+.0f%% of the half length, thumb %s the axis, tilted %+.0f deg",
-                      n.x(), n.y(), n.z(), 100 * along, sign > 0 ? "along" : "against", tilt);
-        t.description = buf;
+        t.along = along;
+        t.tilt = tilt;
+        t.thumb_along_axis = sign > 0;
         const double cost = std::acos(std::clamp(n.dot(preferred), -1.0, 1.0)) + 0.5 * thumb_cost +
                             0.004 * std::abs(tilt) + 0.3 * std::abs(along);
         t.cost = cost;
@@ -208,10 +220,9 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
           const double cost = std::acos(std::clamp(approach.dot(preferred_approach), -1.0, 1.0)) +
                               0.3 * (1.0 - p.dot(horizontal)) + 0.3 * std::abs(along);
           t.cost = cost;
-          char buf[200];
-          std::snprintf(buf, sizeof buf, "pinch across (%.2f, %.2f, %.2f), approaching along (%.2f, %.2f, %.2f) at %+.0f%%",
-                        p.x(), p.y(), p.z(), approach.x(), approach.y(), approach.z(), 100 * along);
-          t.description = buf;
+          t.pinch = true;
+          t.across = p;
+          t.along = along;
           out.push_back({cost, t});
         }
       }

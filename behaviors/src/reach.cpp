@@ -88,14 +88,16 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
   std::vector<BodyState> leaned_states;
   std::vector<std::pair<GraspTarget, int>> candidates;
+  // The candidate poses depend on the part, not on the lean: made once.
+  const std::vector<GraspTarget> poses = grasp_candidates(body, now, p_.side, *object, *part, type);
   for (int l = 0; l < 5; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
     body.constrain(state.q);
     forward_kinematics(body, state);
-    for (GraspTarget& c : grasp_candidates(body, state, p_.side, *object, *part, type)) {
-      c.cost += 0.006 * kLeans[l];
-      candidates.emplace_back(std::move(c), l);
+    for (const GraspTarget& c : poses) {
+      candidates.emplace_back(c, l);
+      candidates.back().first.cost += 0.006 * kLeans[l];
     }
     leaned_states.push_back(std::move(state));
   }
@@ -110,7 +112,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, plan);
       if (std::getenv("PREHEND_DEBUG_REACH"))
-        std::fprintf(stderr, "candidate %.3f lean %.0f %s: %s\n", c.cost, lean, c.description.c_str(), at.describe().c_str());
+        std::fprintf(stderr, "candidate %.3f lean %.0f %s: %s\n", c.cost, lean, c.describe().c_str(), at.describe().c_str());
       if (!at.converged()) {
         const double residual = at.position_error + 0.1 * at.orientation_error;
         if (residual < best_residual) {
@@ -197,7 +199,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
         target_ = c;
         leaned = lean;
         --blocked_path;
-        std::string detail = c.description;
+        std::string detail = c.describe();
         if (lift > 0) detail += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
         if (lean > 0) detail += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
         set_detail(detail);

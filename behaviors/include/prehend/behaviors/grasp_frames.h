@@ -20,8 +20,18 @@ struct GraspTarget {
   Eigen::Isometry3d wrist_from_tool;   ///< the hand's reference frame on the wrist segment
   Eigen::Isometry3d world_from_tool;   ///< where it goes
   Eigen::Vector3d approach;            ///< unit, world: the direction the palm moves in
-  std::string description;             ///< "palm facing (0.80, 0.00, 0.60), thumb tilted -25 deg"
   double cost = 0.0;                   ///< how unnatural (rad-like units); candidates come sorted by it
+
+  // What the candidate is, for describe(): kept as numbers, since thousands
+  // of candidates are made and few are ever shown.
+  bool pinch = false;
+  Eigen::Vector3d across = Eigen::Vector3d::Zero();  ///< pinch: thumb-to-index direction
+  double along = 0.0;                                ///< place along the part's axis, fraction of its half length
+  double tilt = 0.0;                                 ///< wrap: thumb tilt about the palm normal (deg)
+  bool thumb_along_axis = true;                      ///< wrap: thumb along (or against) the axis
+
+  /// "palm facing (0.82, 0.00, 0.57) at +45% of the half length, thumb along the axis, tilted +10 deg"
+  std::string describe() const;
 };
 
 /// The hand's reference frame on its wrist segment: the palm surface point
