@@ -17,6 +17,7 @@
 
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btShapeHull.h>
 
 #include <algorithm>
 #include <map>
@@ -91,9 +92,15 @@ std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh
   for (const auto& t : mesh->triangles)
     shapes->triangles.addTriangle(bt(mesh->vertices[t[0]]), bt(mesh->vertices[t[1]]), bt(mesh->vertices[t[2]]));
   shapes->bvh = std::make_unique<btBvhTriangleMeshShape>(&shapes->triangles, true);
-  for (const auto& v : mesh->vertices) shapes->hull.addPoint(bt(v), false);
+  // The hull of all vertices, then reduced to its corners (btShapeHull,
+  // at most a few dozen): a held object's support mapping runs every tick.
+  btConvexHullShape full;
+  for (const auto& v : mesh->vertices) full.addPoint(bt(v), false);
+  full.setMargin(0);
+  btShapeHull reduced(&full);
+  reduced.buildHull(0);
+  for (int i = 0; i < reduced.numVertices(); ++i) shapes->hull.addPoint(reduced.getVertexPointer()[i], false);
   shapes->hull.recalcLocalAabb();
-  shapes->hull.optimizeConvexHull();
   shapes->hull.setMargin(kShapeMargin);
   cache[mesh.get()] = shapes;
   return shapes;
