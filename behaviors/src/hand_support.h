@@ -18,9 +18,4 @@ inline std::vector<DofId> finger_dofs(const Hand& hand) {
   return dofs;
 }
 
-/// The scene object an id names, or null.
-inline const SceneObject* scene_object(const BehaviorContext& ctx, ObjectId id) {
-  return id >= 0 && id < static_cast<int>(ctx.scene.objects.size()) ? &ctx.scene.objects[id] : nullptr;
-}
-
 }  // namespace prehend::detail

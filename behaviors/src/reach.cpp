@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <cstdlib>
 
 #include "hand_support.h"
 #include "prehend/behaviors/behaviors.h"
@@ -27,13 +26,8 @@ class ClearanceCheck {
     forward_kinematics(*ctx_.actor.body, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
     for (const SensorContact& c : contacts_)
-      if (c.state == ContactState::Collide ||
-          (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support))) {
-        if (std::getenv("PREHEND_DEBUG_REACH"))
-          std::fprintf(stderr, "blocked: %s in %s depth %.1f mm\n", ctx_.world.sensor(c.sensor).name.c_str(),
-                       ctx_.world.object_name(c.object).c_str(), c.depth * 1e3);
+      if (c.state == ContactState::Collide || (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support)))
         return false;
-      }
     return true;
   }
 
@@ -111,8 +105,6 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, plan);
-      if (std::getenv("PREHEND_DEBUG_REACH"))
-        std::fprintf(stderr, "candidate %.3f lean %.0f %s: %s\n", c.cost, lean, c.describe().c_str(), at.describe().c_str());
       if (!at.converged()) {
         const double residual = at.position_error + 0.1 * at.orientation_error;
         if (residual < best_residual) {

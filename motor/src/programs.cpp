@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace prehend {
 
@@ -117,8 +116,6 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   track.max_attempts = 1;
   q_ = ctx.state.q;
   last_ = ik_.solve(ctx.state, pose_at(progress_), q_, track);
-  if (!last_.converged() && std::getenv("PREHEND_DEBUG_REACH"))
-    std::fprintf(stderr, "%s t=%.3f: %s\n", name().c_str(), ctx.time, last_.describe().c_str());
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
   if (tau >= 1.0) {
     const bool close_enough = last_.position_error <= accept_position_ && last_.orientation_error <= accept_orientation_;
