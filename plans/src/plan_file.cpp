@@ -246,6 +246,7 @@ class PlanParser {
     PlanNode g = step("grasp", {{"object", n.param("object")}, {"part", n.param("part")}, {"hand", n.param("hand")},
                                 {"type", n.param("type")}, {"duration", ParamValue{"0.8s", 0.8, {}}}});
     PlanNode l = step("lift", {{"hand", n.param("hand")}, {"height", n.param("height")}, {"duration", ParamValue{"1s", 1.0, {}}}});
+    r.note = n.note;  // the take's automatic choices, reported with its first step
     n.children = {r, g, l};
   }
 
