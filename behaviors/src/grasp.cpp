@@ -59,7 +59,11 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
   const int fingers = static_cast<int>(record.touching_fingers.size()) - (thumb ? 1 : 0);
   // Held when the thumb or the palm opposes at least two touching fingers;
   // a pinch, when thumb and index both touch.
-  const bool held = type_.reference == GraspReference::Pinch ? (thumb && fingers >= 1) : ((thumb || palm) && fingers >= 2);
+  // With two hands, each presses on its side and the other opposes it: the
+  // palm or two fingers on the part are enough.
+  const bool held = p_.bimanual ? (palm || static_cast<int>(record.touching_fingers.size()) >= 2)
+                    : type_.reference == GraspReference::Pinch ? (thumb && fingers >= 1)
+                                                                : ((thumb || palm) && fingers >= 2);
   if (!held) {
     ctx.actor.grasps.push_back(record);
     return fail(ctx, OutcomeKind::ClosedOnNothing,

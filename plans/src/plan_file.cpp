@@ -18,7 +18,7 @@ const std::vector<BehaviorSpec>& registry() {
   const ParamSpec object{"object", K::Object, true, "", "the scene object to act on"};
   const ParamSpec part{"part", K::Part, false, "", "its graspable part (default: its first part)"};
   const ParamSpec hand{"hand", K::Hand, false, "auto",
-                       "right, left or auto (the object's side for reach, grasp and take; else the hand used last)"};
+                       "right, left, both or auto (the object's side for reach, grasp and take; else the hand used last)"};
   const ParamSpec type{"type", K::GraspType, false, "auto", "grasp type, or auto"};
   auto duration = [](const char* value, const char* what) {
     return ParamSpec{"duration", K::Duration, false, value, what};
@@ -125,6 +125,7 @@ class PlanParser {
     meaning(e, n);
     n.label = n.element + (n.params.count("object") ? "[" + n.params.at("object").text + "]" : "");
     if (n.element == "take") expand_take(n);
+    split_hands(n);
     return n;
   }
 
@@ -193,9 +194,10 @@ class PlanParser {
     }
     if (n.params.count("hand")) {
       ParamValue& hand = n.params.at("hand");
-      if (hand.text == "both") r_.fail(e, "hand='both' (two-handed grasps) is not supported yet; use right or left");
-      if (hand.text != "right" && hand.text != "left" && hand.text != "auto")
-        r_.fail(e, "attribute 'hand' must be right, left or auto, got '" + hand.text + "'");
+      if (hand.text != "right" && hand.text != "left" && hand.text != "auto" && hand.text != "both")
+        r_.fail(e, "attribute 'hand' must be right, left, both or auto, got '" + hand.text + "'");
+      if (hand.text == "both" && n.element == "place")
+        r_.fail(e, "<place> with both hands is not supported yet: release, or place with one hand");
       if (hand.text == "auto") {
         if (object) {
           // The object's side of the body: +X is the body's left.
@@ -224,6 +226,25 @@ class PlanParser {
         r_.fail(e, error.problem());
       }
     }
+  }
+
+  // hand="both": the behaviour twice, right and left, in parallel (a
+  // two-handed grasp: each hand presses on its side of the part).
+  static void split_hands(PlanNode& n) {
+    if (n.kind != PlanNode::Kind::Behavior) {
+      for (PlanNode& c : n.children) split_hands(c);
+      return;
+    }
+    if (!n.params.count("hand") || n.param("hand").text != "both") return;
+    PlanNode right = n, left = n;
+    right.params["hand"].text = "right";
+    left.params["hand"].text = "left";
+    right.label = "right";
+    left.label = "left";
+    left.note.clear();
+    if (n.element == "grasp") right.params["bimanual"] = left.params["bimanual"] = ParamValue{"true", 1.0, {}};
+    n.kind = PlanNode::Kind::Parallel;
+    n.children = {right, left};
   }
 
   // take = reach -> grasp -> lift, with the same object, part, hand and type.
@@ -297,7 +318,7 @@ std::string plan_schema() {
        "      <xs:pattern value=\"\\s*\\S+\\s+\\S+\\s+\\S+\\s*\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
   x += "  <xs:simpleType name=\"hand\">\n    <xs:restriction base=\"xs:string\">\n"
        "      <xs:enumeration value=\"right\"/>\n      <xs:enumeration value=\"left\"/>\n"
-       "      <xs:enumeration value=\"auto\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+       "      <xs:enumeration value=\"both\"/>\n      <xs:enumeration value=\"auto\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
   x += "  <xs:group name=\"node\">\n    <xs:choice>\n";
   x += "      <xs:element name=\"sequence\" type=\"container\"/>\n      <xs:element name=\"parallel\" type=\"container\"/>\n";
   for (const BehaviorSpec& s : registry()) x += "      <xs:element name=\"" + s.element + "\" type=\"" + s.element + "\"/>\n";

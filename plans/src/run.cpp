@@ -22,8 +22,9 @@ std::unique_ptr<Behavior> make_behavior(const PlanNode& n) {
                                                                  d("approach")});
   }
   if (e == "grasp")
-    return std::make_unique<GraspBehavior>(
-        GraspBehavior::Params{n.param("object").text, n.param("part").text, side_of(n), n.param("type").text, d("duration")});
+    return std::make_unique<GraspBehavior>(GraspBehavior::Params{n.param("object").text, n.param("part").text, side_of(n),
+                                                                 n.param("type").text, d("duration"),
+                                                                 n.params.count("bimanual") > 0});
   if (e == "lift")
     return std::make_unique<CarryBehavior>("lift", CarryBehavior::Params{side_of(n), Eigen::Vector3d(0, d("height"), 0), d("duration")});
   if (e == "move")

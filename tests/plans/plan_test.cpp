@@ -85,9 +85,21 @@ TEST(PlanFile, UnknownPart) {
   expect_error("\n<take object=\"mug\" part=\"spout\"/>", 3, "object 'mug' has no part 'spout' (parts: body, handle)");
 }
 
-TEST(PlanFile, BadHand) { expect_error("<take object=\"glass\" hand=\"third\"/>", 2, "attribute 'hand' must be right, left or auto, got 'third'"); }
+TEST(PlanFile, BadHand) { expect_error("<take object=\"glass\" hand=\"third\"/>", 2, "attribute 'hand' must be right, left, both or auto, got 'third'"); }
 
-TEST(PlanFile, BothHandsNotYet) { expect_error("<take object=\"glass\" hand=\"both\"/>", 2, "hand='both' (two-handed grasps) is not supported yet"); }
+TEST(PlanFile, BothHandsSplitIntoParallelSteps) {
+  const Plan p = parse("<take object=\"glass\" hand=\"both\"/>");
+  const PlanNode& take = p.root.children[0];
+  ASSERT_EQ(take.children.size(), 3u);
+  for (const PlanNode& step : take.children) {
+    ASSERT_EQ(step.kind, PlanNode::Kind::Parallel) << step.label;
+    ASSERT_EQ(step.children.size(), 2u);
+    EXPECT_EQ(step.children[0].param("hand").text, "right");
+    EXPECT_EQ(step.children[1].param("hand").text, "left");
+  }
+  EXPECT_TRUE(take.children[1].children[0].params.count("bimanual"));
+  expect_error("<take object=\"glass\" hand=\"both\"/>\n<place hand=\"both\"/>", 3, "<place> with both hands is not supported yet");
+}
 
 TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: cylindrical, pinch)"); }
 
@@ -262,6 +274,20 @@ TEST(Examples, PinchThePen) {
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
   EXPECT_NEAR(r.recording.frames.back().objects[4].translation().y() - r.recording.frames.front().objects[4].translation().y(),
               0.08, 0.01);  // lifted 8 cm
+}
+
+TEST(Examples, CarryTheBoxWithBothHands) {
+  const Plan plan = load_plan(kExamples + "/carry_box.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), 2u);
+  EXPECT_NE(r.grasps[0].side, r.grasps[1].side);
+  double highest = 0.0;
+  for (const RecordedFrame& f : r.recording.frames) highest = std::max(highest, f.objects[1].translation().y());
+  EXPECT_NEAR(highest - 1.075, 0.08, 0.01);                                     // lifted 8 cm
+  EXPECT_NEAR(r.recording.frames.back().objects[1].translation().y(), 1.075, 0.002);  // and set down again
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
 TEST(Examples, GlassTwoMetresAwayCannotBeReached) {

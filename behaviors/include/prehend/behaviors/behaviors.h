@@ -47,6 +47,7 @@ class GraspBehavior : public Behavior {
     char side = 'r';
     std::string type = "cylindrical";
     double duration = 0.8;  ///< s for a finger's whole closing path
+    bool bimanual = false;  ///< one of two hands: the other hand provides the opposition
   };
   explicit GraspBehavior(Params p) : Behavior("grasp"), p_(std::move(p)) {}
 
