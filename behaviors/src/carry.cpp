@@ -24,7 +24,7 @@ ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::f
   hand.held.reset();
   const GraspType& type = find_grasp_type(hand.grasp_type.empty() ? "cylindrical" : hand.grasp_type);
   return run(MoveJointsProgram::to("open hand", detail::finger_dofs(hand),
-                                   hand_postures(*ctx.actor.body, hand.side, type).preshape, duration));
+                                   hand_postures(*ctx.actor.body, hand.side, type, hand.thumb_variant).preshape, duration));
 }
 
 // The wrist moved by `offset` (world) along a straight line, keeping its

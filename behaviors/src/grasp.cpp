@@ -15,7 +15,7 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   const GraspType& type = find_grasp_type(p_.type);
   type_ = type;
   const Body& body = *ctx.actor.body;
-  const HandPostures postures = hand_postures(body, p_.side, type);
+  const HandPostures postures = hand_postures(body, p_.side, type, hand.thumb_variant);
   for (int f : type.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
     // The finger's sensors (hand_sensors.h order): three segments, then the tip.

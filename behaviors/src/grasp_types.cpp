@@ -21,6 +21,8 @@ const std::vector<GraspType>& types() {
     wrap.wide = {{{-20, -10, -10, -10}, {-20, 8, 0, 0}, {-20, 0, 0, 0}, {-20, 8, 0, 0}, {-20, 12, 0, 0}}};
     wrap.preshape = {{{-20, -10, 0, 0}, {-5, 4, 10, 7}, {-5, 0, 10, 7}, {-5, 4, 10, 7}, {-5, 6, 10, 7}}};
     wrap.closed = {{{50, 40, 40, 60}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}}};
+    wrap.thumb_variants = {{{0, 65, 0, 0}, {0, 60, 0, 0}, {20, 65, 40, 60}},      // abducted, round the far side
+                           {{-10, 30, 0, 0}, {-10, 30, 0, 0}, {45, 45, 40, 60}}};  // half way
     t.push_back(wrap);
 
     GraspType pinch;
@@ -59,7 +61,7 @@ std::vector<std::string> grasp_type_names() {
 
 namespace prehend {
 
-HandPostures hand_postures(const Body& body, char side, const GraspType& type) {
+HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   auto table = [](const std::array<std::vector<double>, 5>& t) {
     std::vector<double> out;
@@ -68,6 +70,14 @@ HandPostures hand_postures(const Body& body, char side, const GraspType& type) {
     return out;
   };
   HandPostures p{table(type.wide), table(type.preshape), table(type.closed)};
+  if (thumb_variant > 0 && thumb_variant <= static_cast<int>(type.thumb_variants.size())) {
+    const GraspType::ThumbVariant& v = type.thumb_variants[thumb_variant - 1];
+    for (std::size_t i = 0; i < v.wide.size(); ++i) {
+      p.wide[i] = v.wide[i] * kDeg;
+      p.preshape[i] = v.preshape[i] * kDeg;
+      p.closed[i] = v.closed[i] * kDeg;
+    }
+  }
   if (type.reference != GraspReference::Pinch) return p;
 
   // The thumb's closing path ends on the index tip at the index's closed

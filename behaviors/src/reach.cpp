@@ -58,9 +58,11 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const HandPostures postures = hand_postures(body, p_.side, type);
-  const std::vector<double>& wide = postures.wide;
-  const std::vector<double>& preshape = postures.preshape;
+  // The type's postures, then its other thumb placements.
+  std::vector<HandPostures> variants;
+  for (int v = 0; v <= static_cast<int>(type.thumb_variants.size()); ++v)
+    variants.push_back(hand_postures(body, p_.side, type, v));
+  int chosen = 0;
   std::vector<double> current;
   for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(p_.object));
@@ -117,10 +119,15 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
         continue;
       }
       ++reachable;
-      if (!check.clear(q, preshape)) {
+      int variant = -1;
+      for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v)
+        if (check.clear(q, variants[v].preshape)) variant = v;
+      if (variant < 0) {
         ++blocked_at;
         continue;
       }
+      const std::vector<double>& wide = variants[variant].wide;
+      const std::vector<double>& preshape = variants[variant].preshape;
       Eigen::Isometry3d pre = c.world_from_tool;
       pre.translation() += -p_.approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
       Eigen::VectorXd q_pre = q;
@@ -189,11 +196,13 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
         if (!ok) continue;
         path = way;
         target_ = c;
+        chosen = variant;
         leaned = lean;
         --blocked_path;
         std::string detail = c.describe();
         if (lift > 0) detail += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
         if (lean > 0) detail += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
+        if (variant > 0) detail += ", thumb placement " + std::to_string(variant);
         set_detail(detail);
         break;
       }
@@ -217,9 +226,11 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
     run(ctx, MoveJointsProgram::to("lean", spine, lean_values, p_.duration, priority::kPosture));
   }
   // Pre-shape: widest at two thirds of the reach, then the type's pre-shape.
+  hand.thumb_variant = chosen;
   run(ctx, std::make_unique<MoveJointsProgram>(
                "preshape", detail::finger_dofs(hand),
-               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, wide}, {p_.duration, preshape}}));
+               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, variants[chosen].wide},
+                                                        {p_.duration, variants[chosen].preshape}}));
 }
 
 void ReachBehavior::on_update(BehaviorContext& ctx) {

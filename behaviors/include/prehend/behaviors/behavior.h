@@ -45,6 +45,7 @@ struct Hand {
   std::optional<ObjectId> held;
   ProgramId hold = -1;                    ///< keeps the fingers closed while holding
   std::string held_part, grasp_type;
+  int thumb_variant = 0;                  ///< how the last reach pre-shaped the thumb (grasp_types.h)
 };
 
 /// A virtual human as the behaviours see it.

@@ -36,6 +36,13 @@ struct GraspType {
   std::array<std::vector<double>, 5> closed;    ///< end of each finger's closing path
   double palm_clearance = 0.003;  ///< m between the palm and the part's surface at the end of the reach
   GraspReference reference = GraspReference::Palm;
+  /// Other ways to hold the thumb (rows as in wide, preshape, closed), tried
+  /// by the reach when the tables' thumb would run into the part or the
+  /// scene: alongside the part, or abducted round it.
+  struct ThumbVariant {
+    std::vector<double> wide, preshape, closed;
+  };
+  std::vector<ThumbVariant> thumb_variants;
 };
 
 /// A grasp type's postures for one hand, in radians, in the order of the
@@ -47,7 +54,8 @@ struct HandPostures {
   /// Pinch: where the closed thumb and index tips meet, in the wrist's frame (m).
   Eigen::Vector3d pinch_point = Eigen::Vector3d::Zero();
 };
-HandPostures hand_postures(const Body& body, char side, const GraspType& type);
+/// `thumb_variant` 0 uses the tables; k > 0 the type's thumb_variants[k - 1].
+HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant = 0);
 
 /// Throws InputError naming the known types when `name` is unknown.
 const GraspType& find_grasp_type(std::string_view name);
