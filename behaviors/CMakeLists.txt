@@ -4,6 +4,7 @@ add_library(prehend_behaviors
   src/grasp_types.cpp
   src/grasp_frames.cpp
   src/reach.cpp
+  src/reach_planner.cpp
   src/grasp.cpp
   src/carry.cpp
 )

@@ -1,53 +1,9 @@
-#include <cstdio>
-
 #include "hand_support.h"
+#include "reach_planner.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
-namespace {
-
-// Checks postures of the hand against the scene without moving anything:
-// clear when no sensor is deeper than the tolerance in anything and none
-// touches an object other than the target or a support (fingers may rest on
-// the table), paper 001 §4.3: a collision-free grasp position.
-class ClearanceCheck {
- public:
-  ClearanceCheck(BehaviorContext& ctx, const Hand& hand, ObjectId target)
-      : ctx_(ctx), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
-        fingers_(detail::finger_dofs(hand)) {}
-
-  /// `resting`: the hand may touch a support within the tolerance (at the
-  /// grasp itself); on the way there it may not.
-  bool clear(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
-    scratch_.q = q;
-    for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
-    ctx_.actor.body->constrain(scratch_.q);
-    forward_kinematics(*ctx_.actor.body, scratch_);
-    ctx_.world.query(sensors_, scratch_, contacts_);
-    for (const SensorContact& c : contacts_)
-      if (c.state == ContactState::Collide || (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support)))
-        return false;
-    return true;
-  }
-
- private:
-  BehaviorContext& ctx_;
-  ObjectId target_;
-  BodyState scratch_;
-  std::vector<SensorId> sensors_;
-  std::vector<DofId> fingers_;
-  std::vector<SensorContact> contacts_;
-};
-
-Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = (1.0 - u) * a.translation() + u * b.translation();
-  out.linear() = Eigen::Quaterniond(a.linear()).slerp(u, Eigen::Quaterniond(b.linear())).toRotationMatrix();
-  return out;
-}
-
-}  // namespace
 
 void ReachBehavior::on_start(BehaviorContext& ctx) {
   const SceneObject* object = ctx.scene.find_object(p_.object);
@@ -58,179 +14,26 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  // The type's postures, then its other thumb placements.
-  std::vector<HandPostures> variants;
-  for (int v = 0; v <= static_cast<int>(type.thumb_variants.size()); ++v)
-    variants.push_back(hand_postures(body, p_.side, type, v));
-  int chosen = 0;
-  std::vector<double> current;
-  for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
-  ClearanceCheck check(ctx, hand, ctx.world.object_id(p_.object));
-  IkOptions plan;
-  plan.max_attempts = 3;
-  IkOptions track;
-  track.max_attempts = 1;
-
-  // The first candidate whose grasp and pre-grasp poses the arm reaches with
-  // the hand clear of the scene, and a path to them that stays clear;
-  // upright first, then leaning forward a little, as people do over a counter.
-  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
-  double best_residual = 1e9;
-  std::string best_reason = "no grasp pose found";  // replaced below
-  int reachable = 0, blocked_at = 0, blocked_pre = 0, blocked_path = 0;
-  std::vector<Eigen::Isometry3d> path;
-  double leaned = 0.0;
-  // Candidates of every lean, most natural first; leaning costs a little.
-  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
-  std::vector<BodyState> leaned_states;
-  std::vector<std::pair<GraspTarget, int>> candidates;
-  // The candidate poses depend on the part, not on the lean: made once.
-  const std::vector<GraspTarget> poses = grasp_candidates(body, now, p_.side, *object, *part, type);
-  for (int l = 0; l < 5; ++l) {
-    BodyState state = now;
-    for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
-    body.constrain(state.q);
-    forward_kinematics(body, state);
-    for (const GraspTarget& c : poses) {
-      candidates.emplace_back(c, l);
-      candidates.back().first.cost += 0.006 * kLeans[l];
-    }
-    leaned_states.push_back(std::move(state));
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
-  {
-    for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
-      const GraspTarget& c = candidates[i].first;
-      const BodyState& state = leaned_states[candidates[i].second];
-      const double lean = kLeans[candidates[i].second];
-      const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
-      Eigen::VectorXd q = state.q;
-      const IkResult at = ik.solve(state, c.world_from_tool, q, plan);
-      if (!at.converged()) {
-        const double residual = at.position_error + 0.1 * at.orientation_error;
-        if (residual < best_residual) {
-          best_residual = residual;
-          char buf[200];
-          std::snprintf(buf, sizeof buf, "part '%s' of '%s' is out of reach (residual %.3f m, %.1f deg)",
-                        part->name.c_str(), object->name.c_str(), at.position_error, at.orientation_error / detail::kDeg);
-          best_reason = buf;
-        }
-        continue;
-      }
-      ++reachable;
-      int variant = -1;
-      for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v)
-        if (check.clear(q, variants[v].preshape)) variant = v;
-      if (variant < 0) {
-        ++blocked_at;
-        continue;
-      }
-      const std::vector<double>& wide = variants[variant].wide;
-      const std::vector<double>& preshape = variants[variant].preshape;
-      Eigen::Isometry3d pre = c.world_from_tool;
-      pre.translation() += -p_.approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
-      Eigen::VectorXd q_pre = q;
-      if (!ik.solve(state, pre, q_pre, plan).converged() || !check.clear(q_pre, wide)) {
-        ++blocked_pre;
-        continue;
-      }
-      ++blocked_path;
-      // The way there, sampled as it will run: the trunk leans along with
-      // the hand's progress (both follow the same minimum-jerk profile), the
-      // fingers go from their current posture to wide, then to the pre-shape
-      // on the approach. Raise a via point above the pre-grasp pose until the
-      // open hand passes clear of everything. A sample the arm cannot follow
-      // fails too: the hand would leave the path there.
-      const Eigen::Isometry3d from = ik.tool_pose(now, now.q);
-      for (double lift : {0.0, 0.06, 0.12, 0.2}) {
-        std::vector<Eigen::Isometry3d> way;
-        if (lift > 0.0) {
-          Eigen::Isometry3d via = lerp(from, pre, 0.6);
-          via.translation().y() = std::max(via.translation().y(), pre.translation().y()) + lift;
-          way.push_back(via);
-        }
-        way.push_back(pre);
-        way.push_back(c.world_from_tool);
-        double total = 0.0;
-        Eigen::Isometry3d last = from;
-        for (const Eigen::Isometry3d& w : way) {
-          const PoseError e = pose_error(last, w);
-          total += e.position + 0.01 * e.orientation;
-          last = w;
-        }
-        Eigen::VectorXd qs = now.q;
-        BodyState base = now;
-        bool ok = true;
-        double done = 0.0;
-        last = from;
-        for (std::size_t leg = 0; leg < way.size() && ok; ++leg) {
-          const PoseError e = pose_error(last, way[leg]);
-          const double length = e.position + 0.01 * e.orientation;
-          const bool approach = leg + 1 == way.size();
-          const int samples = approach ? 6 : 24;
-          for (int k = 1; k <= samples && ok; ++k) {
-            const double f = total > 0.0 ? (done + length * k / samples) / total : 1.0;
-            for (DofId d : spine) base.q[d] = now.q[d] + f * (state.q[d] - now.q[d]);
-            forward_kinematics(body, base);
-            for (DofId d : spine) qs[d] = base.q[d];
-            const IkResult r = ik.solve(base, lerp(last, way[leg], double(k) / samples), qs, track);
-            if (!r.converged()) {
-              ok = false;
-            } else if (approach) {
-              std::vector<double> fingers(wide.size());
-              for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = wide[i] + double(k) / samples * (preshape[i] - wide[i]);
-              ok = check.clear(qs, fingers, k == samples);
-            } else {
-              // The fingers are somewhere between their current posture and wide.
-              for (double blend : {0.0, 0.35, 0.7, 1.0}) {
-                std::vector<double> fingers(wide.size());
-                for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = current[i] + blend * (wide[i] - current[i]);
-                ok = ok && check.clear(qs, fingers, false);
-              }
-            }
-          }
-          done += length;
-          last = way[leg];
-        }
-        if (!ok) continue;
-        path = way;
-        target_ = c;
-        chosen = variant;
-        leaned = lean;
-        --blocked_path;
-        std::string detail = c.describe();
-        if (lift > 0) detail += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
-        if (lean > 0) detail += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
-        if (variant > 0) detail += ", thumb placement " + std::to_string(variant);
-        set_detail(detail);
-        break;
-      }
-    }
-  }
-  if (path.empty() && reachable > 0) {
-    char buf[240];
-    std::snprintf(buf, sizeof buf,
-                  "no collision-free way to grasp part '%s' of '%s': of %d reachable hand poses, %d touch the scene, "
-                  "%d have no clear pre-grasp pose, %d no clear path",
-                  part->name.c_str(), object->name.c_str(), reachable, blocked_at, blocked_pre, blocked_path);
-    best_reason = buf;
-  }
-  if (path.empty()) return fail(ctx, OutcomeKind::CannotReach, best_reason);
+  const detail::ReachPlan plan = detail::plan_reach(ctx, hand, *object, *part, type, p_.approach_distance);
+  if (!plan.found()) return fail(ctx, OutcomeKind::CannotReach, plan.failure);
+  target_ = plan.target;
+  set_detail(plan.describe());
 
   reach_ = run(ctx, std::make_unique<ReachProgram>("reach " + p_.object, body, *hand.arm, target_.wrist_from_tool,
-                                                   path, p_.duration, priority::kMove, leaned == 0.0));
-  if (leaned > 0.0) {
+                                                   plan.path, p_.duration, priority::kMove, plan.lean == 0.0));
+  if (plan.lean > 0.0) {
+    const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
     std::vector<double> lean_values;
-    for (DofId d : spine) lean_values.push_back(now.q[d] + 0.5 * leaned * detail::kDeg);
+    for (DofId d : spine) lean_values.push_back(now.q[d] + 0.5 * plan.lean * detail::kDeg);
     run(ctx, MoveJointsProgram::to("lean", spine, lean_values, p_.duration, priority::kPosture));
   }
   // Pre-shape: widest at two thirds of the reach, then the type's pre-shape.
-  hand.thumb_variant = chosen;
+  hand.thumb_variant = plan.thumb_variant;
+  const HandPostures postures = hand_postures(body, p_.side, type, plan.thumb_variant);
   run(ctx, std::make_unique<MoveJointsProgram>(
                "preshape", detail::finger_dofs(hand),
-               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, variants[chosen].wide},
-                                                        {p_.duration, variants[chosen].preshape}}));
+               std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, postures.wide},
+                                                        {p_.duration, postures.preshape}}));
 }
 
 void ReachBehavior::on_update(BehaviorContext& ctx) {
