@@ -3,12 +3,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include "commands.h"
 #include "prehend/engine/error.h"
 
 int main(int argc, char** argv) {
+  // llvmpipe frees and re-maps its large buffers every frame unless glibc
+  // keeps them: 3-4x faster rendering (toolchain notes).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{"Prehend: virtual humans that reach for and grasp objects, driven by XML plans.", "prehend"};
   app.set_version_flag("--version", std::string("prehend ") + PREHEND_VERSION);
   app.require_subcommand(1);

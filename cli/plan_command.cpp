@@ -1,6 +1,8 @@
 // prehend validate PLAN | prehend run PLAN --out DIR | prehend schema plan|scene
 
+#include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +12,8 @@
 #include "commands.h"
 #include "prehend/engine/error.h"
 #include "prehend/engine/recording.h"
+#include "prehend/engine/renderer.h"
+#include "prehend/engine/kinematics.h"
 #include "prehend/plans/plan.h"
 #include "prehend/plans/run.h"
 
@@ -20,7 +24,41 @@ struct RunCommandOptions {
   std::string plan;
   std::string out = "out";
   bool quiet = false;
+  bool frames = false;
+  std::string size = "960x540";
+  std::string camera = "front";
+  double fps = 30.0;
 };
+
+// PNG frames of the recording, taken on simulation time.
+void render_frames(const Plan& plan, const RunResult& result, const RunCommandOptions& o, const std::filesystem::path& dir) {
+  int width = 0, height = 0;
+  if (std::sscanf(o.size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
+    throw InputError("--size must be WIDTHxHEIGHT, e.g. 1280x720, got '" + o.size + "'");
+  DrawOptions draw;
+  draw.camera = o.camera == "side" ? CameraPreset::Side : o.camera == "hand" ? CameraPreset::Hand : CameraPreset::Front;
+  const std::filesystem::path frames = dir / "frames";
+  std::filesystem::create_directories(frames);
+  Renderer renderer(width, height);
+  BodyState state(result.body);
+  const Recording& rec = result.recording;
+  const double duration = rec.frames.back().time;
+  const int count = static_cast<int>(std::floor(duration * o.fps + 1e-9)) + 1;
+  for (int k = 0; k < count; ++k) {
+    const std::size_t i = std::min(rec.frames.size() - 1, static_cast<std::size_t>(std::lround(k / o.fps / rec.frame_time)));
+    const RecordedFrame& f = rec.frames[i];
+    state.q = f.q;
+    state.world_from_body = f.world_from_body;
+    forward_kinematics(result.body, state);
+    const Image image = renderer.render(build_draw_list(result.body, state, plan.scene, f.objects, draw));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    write_png((frames / name).string(), image);
+    if (!o.quiet && isatty(2)) std::fprintf(stderr, "\r  rendering %d/%d", k + 1, count);
+  }
+  if (!o.quiet && isatty(2)) std::fprintf(stderr, "\n");
+  if (!o.quiet) std::printf("  wrote %d frames (%dx%d, %g fps) to %s\n", count, width, height, o.fps, frames.string().c_str());
+}
 
 int run(const RunCommandOptions& o) {
   const Plan plan = load_plan(o.plan);  // bad input stops here, before anything is written
@@ -32,6 +70,7 @@ int run(const RunCommandOptions& o) {
   write_tracks_csv((dir / "tracks.csv").string(), result.body, result.recording);
   write_bvh((dir / "animation.bvh").string(), result.body, result.recording);
   write_file_atomically((dir / "report.json").string(), report_json(plan, result));
+  if (o.frames) render_frames(plan, result, o, dir);
   if (!o.quiet) {
     std::cout << report_summary(plan, result);
     std::cout << "  wrote " << (dir / "tracks.csv").string() << ", " << (dir / "animation.bvh").string() << ", "
@@ -53,6 +92,10 @@ Action add_plan_commands(CLI::App& app) {
   runc->add_option("PLAN", o->plan, "Plan file (XML)")->required();
   runc->add_option("--out", o->out, "Output folder (created if missing)")->default_str("out");
   runc->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  runc->add_flag("--frames", o->frames, "Also render PNG frames into DIR/frames (OSMesa)");
+  runc->add_option("--size", o->size, "Frame size WIDTHxHEIGHT")->default_str("960x540");
+  runc->add_option("--camera", o->camera, "front, side or hand")->check(CLI::IsMember({"front", "side", "hand"}))->default_str("front");
+  runc->add_option("--fps", o->fps, "Frames per second of simulation time")->check(CLI::Range(1.0, 240.0))->default_str("30");
 
   auto schema = std::make_shared<std::string>();
   CLI::App* schemac = app.add_subcommand("schema", "Print the XML schema of plans or scenes");

@@ -5,6 +5,9 @@ find_package(assimp REQUIRED)
 # Double precision: float GJK misplaces a sphere against a cylinder by up to
 # 9 mm (measured), far beyond the 2 mm contact tolerance.
 pkg_check_modules(BULLETCOLL REQUIRED IMPORTED_TARGET bullet-float64)
+# OSMesa alone, not libGL (see renderer.cpp).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
 
 add_library(prehend_engine
   src/error.cpp
@@ -22,8 +25,10 @@ add_library(prehend_engine
   src/hand_sensors.cpp
   src/collision_world.cpp
   src/recording.cpp
+  src/draw_list.cpp
+  src/renderer.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL)
+target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL PkgConfig::OSMESA PNG::PNG)
 target_compile_definitions(prehend_engine PRIVATE PREHEND_DEFAULT_ASSET_DIR="${PREHEND_ASSET_DIR}")

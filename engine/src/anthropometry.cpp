@@ -73,13 +73,13 @@ class BodyBuilder {
     const double hip_y = len("hip_height");
     const Vector3d root(0, hip_y, 0);
     add("humanoid_root", "", root, "", root, 0.0, {});
-    add("sacroiliac", "humanoid_root", root, "pelvis", Vector3d(0, len("lumbar_height"), 0), 0.07 * S, {});
+    add("sacroiliac", "humanoid_root", root, "pelvis", Vector3d(0, len("lumbar_height"), 0), 0.06 * S, {});
     // Spine: +flexion bends forward (+Z), +side_bend to the left (+X), +twist turns to the left.
     const std::vector<std::pair<const char*, Vector3d>> spine{
         {"flexion", Vector3d::UnitX()}, {"side_bend", -Vector3d::UnitZ()}, {"twist", Vector3d::UnitY()}};
     add("vl1", "humanoid_root", Vector3d(0, len("lumbar_height"), 0), "l1", Vector3d(0, len("chest_height"), 0),
-        0.075 * S, spine);
-    add("vt6", "vl1", Vector3d(0, len("chest_height"), 0), "t6", Vector3d(0, len("neck_height"), 0), 0.08 * S, spine);
+        0.058 * S, spine);
+    add("vt6", "vl1", Vector3d(0, len("chest_height"), 0), "t6", Vector3d(0, len("neck_height"), 0), 0.065 * S, spine);
     add("vc7", "vt6", Vector3d(0, len("neck_height"), 0), "c7", Vector3d(0, len("chin_height") + 0.01 * S, 0),
         0.03 * S, {});
     add("skullbase", "vc7", Vector3d(0, len("chin_height") + 0.01 * S, 0), "skull", Vector3d(0, S, 0), 0.055 * S,
@@ -128,9 +128,9 @@ class BodyBuilder {
 
     add(s + "_sternoclavicular", "vt6", sc, s + "_clavicle", shoulder, 0.012 * S,
         A({{"elevation", -Vector3d::UnitZ()}, {"protraction", Vector3d::UnitY()}}));
-    add(s + "_shoulder", s + "_sternoclavicular", shoulder, s + "_upperarm", elbow, 0.026 * S,
+    add(s + "_shoulder", s + "_sternoclavicular", shoulder, s + "_upperarm", elbow, 0.022 * S,
         A({{"flexion", -Vector3d::UnitX()}, {"abduction", -Vector3d::UnitZ()}, {"rotation", Vector3d::UnitY()}}));
-    add(s + "_elbow", s + "_shoulder", elbow, s + "_forearm", wrist, 0.02 * S, A({{"flexion", -Vector3d::UnitX()}}));
+    add(s + "_elbow", s + "_shoulder", elbow, s + "_forearm", wrist, 0.015 * S, A({{"flexion", -Vector3d::UnitX()}}));
 
     // Hand frame at rest (right hand): fingers point -Y, the palm faces +X
     // (towards the thigh), the thumb side is +Z.

@@ -7,6 +7,7 @@ add_executable(engine_tests
   finger_ik_test.cpp
   collision_world_test.cpp
   recording_test.cpp
+  render_test.cpp
 )
 find_package(assimp REQUIRED)
 target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)
