@@ -8,6 +8,7 @@ pkg_check_modules(BULLETCOLL REQUIRED IMPORTED_TARGET bullet-float64)
 # OSMesa alone, not libGL (see renderer.cpp).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
+find_package(Qhull REQUIRED)
 
 add_library(prehend_engine
   src/error.cpp
@@ -27,8 +28,12 @@ add_library(prehend_engine
   src/recording.cpp
   src/draw_list.cpp
   src/renderer.cpp
+  src/grasp_quality.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL PkgConfig::OSMESA PNG::PNG Qhull::qhullcpp Qhull::qhull_r)
 target_compile_definitions(prehend_engine PRIVATE PREHEND_DEFAULT_ASSET_DIR="${PREHEND_ASSET_DIR}")
+# qhull's C++ headers (2020.2) name constructors with template-ids, which
+# C++20 rejects: this one file is compiled as C++17.
+set_source_files_properties(src/grasp_quality.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

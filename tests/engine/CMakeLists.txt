@@ -8,6 +8,7 @@ add_executable(engine_tests
   collision_world_test.cpp
   recording_test.cpp
   render_test.cpp
+  grasp_quality_test.cpp
 )
 find_package(assimp REQUIRED)
 target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)
