@@ -2,6 +2,7 @@
 
 #include "hand_support.h"
 #include "prehend/behaviors/behaviors.h"
+#include "prehend/engine/grasp_quality.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
@@ -53,6 +54,27 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
       record.touching_fingers.push_back(def.finger);
   }
   std::sort(record.touching_fingers.begin(), record.touching_fingers.end());
+  // Its quality: the centre of the object's bounds stands in for the centre
+  // of mass; the torque scale is the largest radius from there.
+  {
+    const SceneObject& obj = ctx.scene.objects[object_];
+    const Eigen::Isometry3d pose = ctx.world.object_pose(object_);
+    const Eigen::AlignedBox3d local = obj.local_bounds();
+    const Eigen::Vector3d com = pose * local.center();
+    double radius = 0.5 * local.sizes().norm();
+    if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&obj.shape)) {
+      radius = 0.0;
+      for (const Eigen::Vector3d& v : (*mesh)->vertices) radius = std::max(radius, (v - local.center()).norm());
+    } else {
+      radius = std::get<Primitive>(obj.shape).max_radius();
+    }
+    std::vector<WrenchContact> wrench;
+    for (const GraspContact& g : record.contacts) wrench.push_back({g.contact.point, g.contact.normal, obj.friction, 8});
+    const GraspQuality q = evaluate_grasp(wrench, com, std::max(radius, 1e-6));
+    record.force_closure = q.force_closure;
+    record.epsilon = q.epsilon;
+    record.volume = q.volume;
+  }
   for (const auto& [f, id] : fingers_) record.active_fingers.push_back(f);
   const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });
   const bool thumb = std::count(record.touching_fingers.begin(), record.touching_fingers.end(), 1) > 0;

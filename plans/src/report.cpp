@@ -43,7 +43,10 @@ std::string report_json(const Plan& plan, const RunResult& r) {
   for (const GraspRecord& g : r.grasps) {
     ordered_json j{{"hand", hand_name(g.side)}, {"object", g.object}, {"part", g.part}, {"type", g.type},
                    {"time", g.time},           {"active_fingers", g.active_fingers},
-                   {"touching_fingers", g.touching_fingers}};
+                   {"touching_fingers", g.touching_fingers},
+                   {"force_closure", g.force_closure},
+                   {"epsilon", g.epsilon},
+                   {"volume", g.volume}};
     ordered_json contacts = ordered_json::array();
     for (const GraspContact& c : g.contacts)
       contacts.push_back({{"sensor", c.sensor},
@@ -89,8 +92,10 @@ std::string report_summary(const Plan& plan, const RunResult& r) {
       if (!fingers.empty()) fingers += ',';
       fingers += std::to_string(f);
     }
-    std::snprintf(buf, sizeof buf, "  grasp: %s hand, %s on '%s' part '%s': fingers touching [%s], %zu contacts\n",
-                  hand_name(g.side), g.type.c_str(), g.object.c_str(), g.part.c_str(), fingers.c_str(), g.contacts.size());
+    std::snprintf(buf, sizeof buf,
+                  "  grasp: %s hand, %s on '%s' part '%s': fingers touching [%s], %zu contacts, %s (epsilon %.4f)\n",
+                  hand_name(g.side), g.type.c_str(), g.object.c_str(), g.part.c_str(), fingers.c_str(), g.contacts.size(),
+                  g.force_closure ? "force closure" : "not force closure", g.epsilon);
     s += buf;
   }
   std::snprintf(buf, sizeof buf, "  max penetration %.2f mm (tolerance %.1f mm), joint-limit violations %d\n",

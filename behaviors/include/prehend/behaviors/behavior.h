@@ -34,6 +34,11 @@ struct GraspRecord {
   double time;
   std::vector<GraspContact> contacts;
   std::vector<int> active_fingers, touching_fingers;
+  /// Stability of the final contacts (paper 002 §5; GraspIt's conventions,
+  /// mu = the object's friction, torques about the centre of the object's
+  /// bounds, scaled by its largest radius from there).
+  bool force_closure = false;
+  double epsilon = 0.0, volume = 0.0;
 };
 
 /// One hand of an actor, and what it holds.
