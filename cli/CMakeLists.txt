@@ -7,6 +7,7 @@ add_executable(prehend
   ik_command.cpp
   scene_command.cpp
   plan_command.cpp
+  evaluate_command.cpp
   cli_support.cpp
 )
 target_link_libraries(prehend PRIVATE prehend::plans nlohmann_json::nlohmann_json CLI11::CLI11)

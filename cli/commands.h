@@ -16,5 +16,6 @@ Action add_ik_command(CLI::App& app);
 Action add_scene_command(CLI::App& app);
 /// validate, run and schema: one action for the three.
 Action add_plan_commands(CLI::App& app);
+Action add_evaluate_command(CLI::App& app);
 
 }  // namespace prehend::cli

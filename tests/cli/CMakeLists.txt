@@ -63,3 +63,8 @@ if(XMLLINT)
   file(GLOB PREHEND_PLANS ${PROJECT_SOURCE_DIR}/examples/*.xml ${PROJECT_SOURCE_DIR}/examples/failing/glass_far_away.xml)
   add_test(NAME schema.plans COMMAND ${XMLLINT} --noout --schema ${PROJECT_SOURCE_DIR}/plans/schema/plan.xsd ${PREHEND_PLANS})
 endif()
+
+# Grasp quality of contact files.
+prehend_cli_test(evaluate_cube 0 "\"force_closure\":true,\"epsilon\":0.44721359" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/cube_frictionless.json)
+prehend_cli_test(evaluate_antipodal 0 "\"force_closure\":false,\"epsilon\":0.0" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/antipodal.json)
+prehend_cli_test(evaluate_missing 2 "error: .*nope.json: cannot open the contacts file" evaluate nope.json)

@@ -60,7 +60,11 @@ TEST(GraspQuality, FrictionlessContactsOnEveryFaceOfACubeAreForceClosure) {
   const GraspQuality q = evaluate_grasp(cube_contacts(0.0), Vector3d::Zero(), 1.0);
   EXPECT_TRUE(q.force_closure);
   EXPECT_EQ(q.dimension, 6);
-  EXPECT_GT(q.epsilon, 0.0);
+  // The wrenches are (-s e_k, torque (0, -b, a) rotated to axis k) for the 24
+  // contacts; the nearest facet of their hull is 1/sqrt(5) from the origin
+  // (checked against a direct minimisation of the support function
+  // max_i w_i . u over unit directions u).
+  EXPECT_NEAR(q.epsilon, 1.0 / std::sqrt(5.0), 1e-9);
   EXPECT_GT(q.volume, 0.0);
 }
 

@@ -1,0 +1,88 @@
+// prehend evaluate CONTACTS.json: force closure, epsilon and volume of a set
+// of contacts (docs/grasp-quality.md).
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "prehend/engine/error.h"
+#include "prehend/engine/grasp_quality.h"
+
+namespace prehend::cli {
+namespace {
+
+using nlohmann::json;
+
+Eigen::Vector3d vec3(const json& j, const std::string& what, const std::string& file) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    throw InputError(SourceLocation{file, 0}, what + " must be an array of three numbers");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+int evaluate(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(SourceLocation{file, 0}, "cannot open the contacts file");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(SourceLocation{file, 0}, std::string("malformed JSON: ") + e.what());
+  }
+  if (!doc.is_object()) throw InputError(SourceLocation{file, 0}, "expected a JSON object");
+  const Eigen::Vector3d com = doc.contains("com") ? vec3(doc["com"], "'com'", file) : Eigen::Vector3d::Zero();
+  const double mu = doc.value("mu", 1.0);
+  const int edges = doc.value("edges", 8);
+  const std::string gws = doc.value("gws", "L1");
+  if (gws != "L1") throw InputError(SourceLocation{file, 0}, "gws '" + gws + "' is not supported yet (only L1)");
+  if (!doc.contains("contacts") || !doc["contacts"].is_array())
+    throw InputError(SourceLocation{file, 0}, "'contacts' must be an array");
+  std::vector<WrenchContact> contacts;
+  int k = 0;
+  for (const json& c : doc["contacts"]) {
+    const std::string at = "contacts[" + std::to_string(k++) + "]";
+    if (!c.is_object() || !c.contains("position") || !c.contains("normal"))
+      throw InputError(SourceLocation{file, 0}, at + " needs 'position' and 'normal'");
+    WrenchContact w{vec3(c["position"], at + ".position", file), vec3(c["normal"], at + ".normal", file),
+                    c.value("mu", mu), c.value("edges", edges)};
+    if (!(w.normal.norm() > 1e-12)) throw InputError(SourceLocation{file, 0}, at + ".normal is zero");
+    if (w.mu < 0 || w.edges < 1) throw InputError(SourceLocation{file, 0}, at + ": mu must be >= 0 and edges >= 1");
+    w.normal.normalize();
+    contacts.push_back(w);
+  }
+  // Torque scale: a value, the largest distance of given vertices, or of the contacts, from the centre of mass.
+  double scale = 1.0;
+  if (doc.contains("torque_scale")) {
+    const json& t = doc["torque_scale"];
+    const std::string mode = t.value("mode", "value");
+    if (mode == "value") {
+      scale = t.value("value", 1.0);
+    } else if (mode == "vertices") {
+      scale = 0.0;
+      for (const json& v : t.value("vertices", json::array())) scale = std::max(scale, (vec3(v, "a vertex", file) - com).norm());
+    } else if (mode == "max_contact_distance") {
+      scale = 0.0;
+      for (const WrenchContact& c : contacts) scale = std::max(scale, (c.position - com).norm());
+    } else {
+      throw InputError(SourceLocation{file, 0}, "torque_scale mode must be value, vertices or max_contact_distance, got '" + mode + "'");
+    }
+    if (!(scale > 0.0)) throw InputError(SourceLocation{file, 0}, "the torque scale must be positive");
+  }
+  const GraspQuality q = evaluate_grasp(contacts, com, scale);
+  nlohmann::ordered_json out{{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", q.volume}};
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Action add_evaluate_command(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "Force closure, epsilon and volume of a set of contacts (JSON)");
+  cmd->add_option("CONTACTS", *file, "Contacts file (JSON)")->required();
+  return [file] { return evaluate(*file); };
+}
+
+}  // namespace prehend::cli
