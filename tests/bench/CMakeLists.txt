@@ -24,3 +24,9 @@ target_link_libraries(plan_bench PRIVATE prehend::plans benchmark::benchmark)
 target_compile_definitions(plan_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.plan_smoke COMMAND plan_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_TakeGlass")
+
+# Grasp quality: epsilon and volume.
+add_executable(quality_bench quality_bench.cpp)
+target_link_libraries(quality_bench PRIVATE prehend::engine benchmark::benchmark)
+add_test(NAME bench.quality_smoke COMMAND quality_bench --benchmark_min_time=0.01 --benchmark_filter=/4$)
+set_tests_properties(bench.quality_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_EpsilonAndVolume")
