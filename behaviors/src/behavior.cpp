@@ -52,6 +52,13 @@ ProgramId Behavior::run(BehaviorContext& ctx, std::unique_ptr<MotorProgram> prog
   return id;
 }
 
+void Behavior::end_with(BehaviorContext& ctx, ProgramId id, OutcomeKind failure) {
+  const MotorProgram* p = ctx.actor.motor->program(id);
+  if (!p) return;
+  if (p->status() == ProgramStatus::ReachedGoal) succeed(ctx);
+  else if (p->status() == ProgramStatus::Stopped) fail(ctx, failure, p->reason());
+}
+
 void Behavior::hand_over(ProgramId id) { owned_.erase(std::remove(owned_.begin(), owned_.end(), id), owned_.end()); }
 
 }  // namespace prehend

@@ -59,12 +59,7 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   }
 }
 
-void CarryBehavior::on_update(BehaviorContext& ctx) {
-  const MotorProgram* move = ctx.actor.motor->program(move_);
-  if (!move) return;
-  if (move->status() == ProgramStatus::ReachedGoal) succeed(ctx);
-  else if (move->status() == ProgramStatus::Stopped) fail(ctx, OutcomeKind::CannotReach, move->reason());
-}
+void CarryBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, move_, OutcomeKind::CannotReach); }
 
 void ReleaseBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);

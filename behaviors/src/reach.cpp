@@ -36,12 +36,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
                                                         {p_.duration, postures.preshape}}));
 }
 
-void ReachBehavior::on_update(BehaviorContext& ctx) {
-  const MotorProgram* reach = ctx.actor.motor->program(reach_);
-  if (!reach) return;
-  if (reach->status() == ProgramStatus::ReachedGoal) succeed(ctx);
-  else if (reach->status() == ProgramStatus::Stopped) fail(ctx, OutcomeKind::CannotReach, reach->reason());
-}
+void ReachBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, reach_, OutcomeKind::CannotReach); }
 
 void WaitBehavior::on_update(BehaviorContext& ctx) {
   if (ctx.time + ctx.dt >= start_time() + duration_ - 1e-9) succeed(ctx);

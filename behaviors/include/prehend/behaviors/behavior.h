@@ -107,6 +107,9 @@ class Behavior {
   ProgramId run(BehaviorContext& ctx, std::unique_ptr<MotorProgram> program);
   /// Hands an owned program over (it is no longer released at the end).
   void hand_over(ProgramId id);
+  /// Ends the behaviour as its program ended: success when it reached its
+  /// goal, `failure` with the program's reason when it stopped.
+  void end_with(BehaviorContext& ctx, ProgramId program, OutcomeKind failure);
   void set_detail(std::string d) { detail_ = std::move(d); }
 
  private:
