@@ -68,8 +68,12 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
     } else {
       radius = std::get<Primitive>(obj.shape).max_radius();
     }
+    // A two-handed grasp is judged on both hands' contacts together.
     std::vector<WrenchContact> wrench;
-    for (const GraspContact& g : record.contacts) wrench.push_back({g.contact.point, g.contact.normal, obj.friction, 8});
+    for (const SensorContact& c : ctx.world.contacts()) {
+      const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
+      if (c.object == object_ && (mine || p_.bimanual)) wrench.push_back({c.point, c.normal, obj.friction, 8});
+    }
     const GraspQuality q = evaluate_grasp(wrench, com, std::max(radius, 1e-6));
     record.force_closure = q.force_closure;
     record.epsilon = q.epsilon;

@@ -259,6 +259,15 @@ TEST_P(ExamplePlans, SucceedWithoutPenetrationOrLimitViolations) {
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
+TEST(Examples, TheBallIsHeldInForceClosure) {
+  const Plan plan = load_plan(kExamples + "/take_ball.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_TRUE(r.grasps.at(0).force_closure);
+  EXPECT_GT(r.grasps.at(0).epsilon, 0.0);
+  EXPECT_GT(r.grasps.at(0).volume, 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Kitchen, ExamplePlans,
                          ::testing::Values("take_ball.xml", "take_mug.xml", "take_bottle.xml"));
 
@@ -282,6 +291,9 @@ TEST(Examples, CarryTheBoxWithBothHands) {
   ASSERT_TRUE(r.success) << r.failure;
   ASSERT_EQ(r.grasps.size(), 2u);
   EXPECT_NE(r.grasps[0].side, r.grasps[1].side);
+  // Neither hand alone holds it; together they do.
+  EXPECT_TRUE(r.grasps[0].force_closure);
+  EXPECT_GT(r.grasps[0].epsilon, 0.0);
   double highest = 0.0;
   for (const RecordedFrame& f : r.recording.frames) highest = std::max(highest, f.objects[1].translation().y());
   EXPECT_NEAR(highest - 1.075, 0.08, 0.01);                                     // lifted 8 cm
