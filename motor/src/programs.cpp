@@ -180,7 +180,7 @@ void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targe
   bool moving = false;
   for (std::size_t j = 0; j < c_.size(); ++j)
     if (!frozen_[j] && c_[j] < 1.0) {
-      next[j] = std::min(1.0, c_[j] + step);
+      next[j] = std::min(1.0, c_[j] + step * rate(j));
       moving = true;
     }
   if (!moving) {
@@ -208,8 +208,13 @@ void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targe
   pose_at(c_, targets);
 }
 
+// The proximal joint leads (paper 002 §3.3's natural closing: the finger
+// rolls onto the object from its base), so proximal segments meet a round
+// object before the tip and the distal joints wrap on round it.
+double CloseFingerProgram::rate(std::size_t j) const { return j == 0 ? 1.6 : 1.0; }
+
 double CloseFingerProgram::next_full(std::size_t j, double step) const {
-  return (!frozen_[j] && c_[j] < 1.0) ? std::min(1.0, c_[j] + step) : c_[j];
+  return (!frozen_[j] && c_[j] < 1.0) ? std::min(1.0, c_[j] + step * rate(j)) : c_[j];
 }
 
 void CloseFingerProgram::sense(const MotorContext& ctx) {

@@ -118,6 +118,7 @@ class CloseFingerProgram : public MotorProgram {
   void pose_at(const std::vector<double>& c, std::span<double> out) const;
   bool collides(const MotorContext& ctx, std::span<const double> values);
   double next_full(std::size_t joint, double step) const;
+  double rate(std::size_t joint) const;
 
   const Body& body_;
   const Chain& finger_;
