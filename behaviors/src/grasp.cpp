@@ -2,7 +2,6 @@
 
 #include "hand_support.h"
 #include "prehend/behaviors/behaviors.h"
-#include "prehend/engine/grasp_quality.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
@@ -54,8 +53,10 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
       record.touching_fingers.push_back(def.finger);
   }
   std::sort(record.touching_fingers.begin(), record.touching_fingers.end());
-  // Its quality: the centre of the object's bounds stands in for the centre
-  // of mass; the torque scale is the largest radius from there.
+  // What its quality is computed from (evaluate_grasp() runs after the
+  // simulation: it costs milliseconds): the centre of the object's bounds
+  // stands in for the centre of mass; the torque scale is the largest radius
+  // from there.
   {
     const SceneObject& obj = ctx.scene.objects[object_];
     const Eigen::Isometry3d pose = ctx.world.object_pose(object_);
@@ -74,10 +75,9 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
       const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
       if (c.object == object_ && (mine || p_.bimanual)) wrench.push_back({c.point, c.normal, obj.friction, 8});
     }
-    const GraspQuality q = evaluate_grasp(wrench, com, std::max(radius, 1e-6));
-    record.force_closure = q.force_closure;
-    record.epsilon = q.epsilon;
-    record.volume = q.volume;
+    record.wrench = std::move(wrench);
+    record.centre_of_mass = com;
+    record.torque_scale = std::max(radius, 1e-6);
   }
   for (const auto& [f, id] : fingers_) record.active_fingers.push_back(f);
   const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });

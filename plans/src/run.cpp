@@ -244,6 +244,14 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
   if (result.timed_out && result.failure.empty())
     result.failure = plan.file + ": time limit reached before the plan finished";
   result.grasps = actor.grasps;
+  // Grasp quality is analysis of the result, not part of the tick.
+  if (options.evaluate_grasps)
+    for (GraspRecord& g : result.grasps) {
+      const GraspQuality q = evaluate_grasp(g.wrench, g.centre_of_mass, g.torque_scale);
+      g.force_closure = q.force_closure;
+      g.epsilon = q.epsilon;
+      g.volume = q.volume;
+    }
   result.success = !result.timed_out && executor.root().outcome.ok();
   return result;
 }

@@ -1,4 +1,5 @@
-// Simulating the take-the-glass plan without rendering or writing files:
+// Simulating the take-the-glass plan without rendering, writing files or
+// evaluating the grasp's quality (quality_bench measures that):
 // simulated seconds per wall second, and one tick's time split into its
 // phases (plan and behaviours, motor control, kinematics, collision, record).
 
@@ -16,6 +17,7 @@ void BM_TakeGlass(benchmark::State& st) {
   RunOptions options;
   options.record = false;
   options.profile = true;
+  options.evaluate_grasps = false;  // analysis, benchmarked in quality_bench
   TickProfile total;
   double simulated = 0.0;
   for (auto _ : st) {

@@ -15,6 +15,7 @@
 
 #include "prehend/behaviors/outcome.h"
 #include "prehend/engine/collision_world.h"
+#include "prehend/engine/grasp_quality.h"
 #include "prehend/engine/scene.h"
 #include "prehend/motor/motor_control.h"
 
@@ -34,9 +35,13 @@ struct GraspRecord {
   double time;
   std::vector<GraspContact> contacts;
   std::vector<int> active_fingers, touching_fingers;
-  /// Stability of the final contacts (paper 002 §5; GraspIt's conventions,
-  /// mu = the object's friction, torques about the centre of the object's
-  /// bounds, scaled by its largest radius from there).
+  /// The final contacts as wrenches are made of (a two-handed grasp: both
+  /// hands'), with the object's friction, the centre of its bounds and its
+  /// largest radius from there; and their stability, once evaluated
+  /// (paper 002 §5, GraspIt's conventions).
+  std::vector<WrenchContact> wrench;
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
+  double torque_scale = 1.0;
   bool force_closure = false;
   double epsilon = 0.0, volume = 0.0;
 };

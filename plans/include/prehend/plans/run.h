@@ -43,8 +43,9 @@ struct RunResult {
 };
 
 struct RunOptions {
-  bool record = true;    ///< keep a frame per tick
-  bool profile = false;  ///< time the phases
+  bool record = true;          ///< keep a frame per tick
+  bool profile = false;        ///< time the phases
+  bool evaluate_grasps = true;  ///< force closure, epsilon and volume of each grasp, after the run
 };
 
 RunResult run_plan(const Plan& plan, const RunOptions& options = {});
