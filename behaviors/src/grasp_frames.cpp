@@ -28,6 +28,11 @@ double support_distance(const Primitive& p, const Eigen::Vector3d& d) {
   return 0.0;
 }
 
+std::vector<GraspTarget> most_natural_first(std::vector<GraspTarget> targets) {
+  std::stable_sort(targets.begin(), targets.end(), [](const GraspTarget& a, const GraspTarget& b) { return a.cost < b.cost; });
+  return targets;
+}
+
 }  // namespace
 
 std::string GraspTarget::describe() const {
@@ -86,11 +91,7 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
 
   // Palm normals around the axis, every 15 deg, never from below.
   const Eigen::Vector3d u = preferred, v = axis.cross(u);
-  struct Candidate {
-    double cost;
-    GraspTarget target;
-  };
-  std::vector<Candidate> out;
+  std::vector<GraspTarget> out;
   const Eigen::Isometry3d wrist_from_tool = palm_frame(body, side);
   const Eigen::Matrix3d part_from_world = world_from_part.linear().transpose();
   for (int k = 0; k < 24; ++k) {
@@ -126,15 +127,12 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
         const double cost = std::acos(std::clamp(n.dot(preferred), -1.0, 1.0)) + 0.5 * thumb_cost +
                             0.004 * std::abs(tilt) + 0.3 * std::abs(along);
         t.cost = cost;
-        out.push_back({cost, t});
+        out.push_back(std::move(t));
       }
     }
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  std::vector<GraspTarget> targets;
-  for (auto& c : out) targets.push_back(std::move(c.target));
-  return targets;
+  return most_natural_first(std::move(out));
 }
 
 // Pinch (paper 001 §4.3: the midpoint of the thumb and index tips at the
@@ -188,11 +186,7 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
   const Eigen::Vector3d preferred_approach = lying ? Eigen::Vector3d(-up) : horizontal;
   const double half = support_distance(part.primitive, world_from_part.linear().transpose() * axis);
 
-  struct Candidate {
-    double cost;
-    GraspTarget target;
-  };
-  std::vector<Candidate> out;
+  std::vector<GraspTarget> out;
   const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
   for (int i = 0; i < 24; ++i) {
     const double theta = i * 15.0 * kDeg;
@@ -223,15 +217,12 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
           t.pinch = true;
           t.across = p;
           t.along = along;
-          out.push_back({cost, t});
+          out.push_back(std::move(t));
         }
       }
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  std::vector<GraspTarget> targets;
-  for (auto& c : out) targets.push_back(std::move(c.target));
-  return targets;
+  return most_natural_first(std::move(out));
 }
 
 }  // namespace

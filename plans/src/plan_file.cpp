@@ -114,12 +114,7 @@ class PlanParser {
     n.kind = PlanNode::Kind::Behavior;
     std::vector<std::string_view> allowed{"start"};
     for (const ParamSpec& p : spec->params) allowed.push_back(p.name);
-    for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
-      if (std::find(allowed.begin(), allowed.end(), std::string_view(a->Name())) != allowed.end()) continue;
-      std::string list;
-      for (std::string_view name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
-      r_.fail(e, "unknown attribute '" + std::string(a->Name()) + "' on <" + n.element + "> (allowed: " + list + ")");
-    }
+    r_.check_attributes(e, allowed);
     n.start_delay = start(e);
     for (const ParamSpec& p : spec->params) n.params[p.name] = value(e, p);
     meaning(e, n);

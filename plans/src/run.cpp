@@ -137,8 +137,7 @@ class Executor {
       r.note = n.node->note;
       if (n.behavior) r.detail = n.behavior->detail();
       if (n.started && n.status == BehaviorStatus::Done && !n.outcome.ok() && failure.empty())
-        failure = SourceLocation{file, n.node->where.line}.file + ":" + std::to_string(n.node->where.line) + ": " +
-                  n.path + ": " + n.outcome.describe();
+        failure = file + ":" + std::to_string(n.node->where.line) + ": " + n.path + ": " + n.outcome.describe();
       out.push_back(std::move(r));
     }
     for (const RunNode& c : n.children) collect(c, file, out, failure);

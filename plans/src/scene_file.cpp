@@ -58,15 +58,7 @@ class SceneParser {
   void attributes(const XMLElement& e) const {
     for (const ElementGrammar& g : grammar()) {
       if (g.element != e.Name()) continue;
-      for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
-        bool ok = false;
-        for (std::string_view n : g.attributes) ok = ok || n == a->Name();
-        if (!ok) {
-          std::string list;
-          for (std::string_view n : g.attributes) list += (list.empty() ? "" : ", ") + std::string(n);
-          r_.fail(e, "unknown attribute '" + std::string(a->Name()) + "' on <" + e.Name() + "> (allowed: " + list + ")");
-        }
-      }
+      r_.check_attributes(e, g.attributes);
       for (std::string_view n : g.required) (void)r_.required_text(e, std::string(n).c_str());
       return;
     }

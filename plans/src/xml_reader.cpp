@@ -29,7 +29,7 @@ const tinyxml2::XMLElement& Reader::root(const tinyxml2::XMLDocument& doc, const
   return *root;
 }
 
-void Reader::check_attributes(const tinyxml2::XMLElement& e, std::initializer_list<std::string_view> allowed) const {
+void Reader::check_attributes(const tinyxml2::XMLElement& e, std::span<const std::string_view> allowed) const {
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
     bool ok = false;
     for (std::string_view name : allowed) ok = ok || name == a->Name();

@@ -10,6 +10,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -35,8 +36,12 @@ class Reader {
   /// version are the first thing a reader must agree on.
   const tinyxml2::XMLElement& root(const tinyxml2::XMLDocument& doc, const char* name, int version) const;
 
-  /// Every attribute of e must be one of `allowed`.
-  void check_attributes(const tinyxml2::XMLElement& e, std::initializer_list<std::string_view> allowed) const;
+  /// Every attribute of e must be one of `allowed`; else "unknown attribute
+  /// 'x' on <e> (allowed: a, b)".
+  void check_attributes(const tinyxml2::XMLElement& e, std::span<const std::string_view> allowed) const;
+  void check_attributes(const tinyxml2::XMLElement& e, std::initializer_list<std::string_view> allowed) const {
+    check_attributes(e, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
 
   std::optional<std::string> text(const tinyxml2::XMLElement& e, const char* name) const;
   std::string required_text(const tinyxml2::XMLElement& e, const char* name) const;
