@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  Workshop (a 0.90 m workbench: the table mesh scaled 1.2 in height): grasps of many shapes and a push. Bob (1.80 m) stands at the
-  origin facing +Z at a table whose front edge is at z = 0.20 m and whose top
-  is at y = 0.75 m. Within reach of his right hand (the right side is -X):
+  Workshop: grasps of many shapes and a push. Bob (1.80 m) stands at
+  z = -0.05 m facing +Z at a 0.90 m workbench (the table mesh scaled 1.2 in
+  height) whose front edge is at z = 0.12 m. Within reach of his right hand (the right side is -X):
   a hammer (power grasp on the handle), a tennis racket with its handle
   towards him, a credit card lying flat (a hard pinch), a handheld appliance
   standing upright (no annotated part: the engine fits one) and, behind
@@ -17,9 +17,9 @@
     <part name="top"><pose position="0 0.876 0"/><box size="1.2 0.048 0.8"/></part>
   </object>
 
-  <!-- handle along X (x -0.23 .. 0.07), head standing up at its +X end -->
+  <!-- handle along X (x -0.15 .. 0.15), head standing up at its +X end; the rotation turns +X to +Z (away from Bob) -->
   <object name="hammer" mass="0.6kg" friction="0.6">
-    <!-- Head on the bench, handle towards Bob and over the front edge by 11 cm. -->
+    <!-- Head on the bench, handle towards Bob: z 0.01 .. 0.31, over the front edge (z = 0.12) by 11 cm, so fingers can wrap round it. -->
     <pose position="-0.16 0.90000 0.16" rotation="0 -90 0"/>
     <mesh file="../objects/hammer.glb"/>
     <part name="handle"><pose position="0 15mm 0" rotation="0 0 90"/><cylinder radius="15mm" height="300mm"/></part>
@@ -35,7 +35,7 @@
   </object>
 
   <object name="card" mass="5g" friction="0.4">
-    <pose position="-0.18 0.90038 0.220"/>
+    <pose position="0.05 0.90038 0.260"/>
     <box size="85.6mm 0.76mm 54mm"/>
   </object>
 
@@ -62,6 +62,6 @@
   </object>
 
   <human name="bob" stature="180cm">
-    <pose position="0 0 0" facing="0"/>
+    <pose position="0 0 -0.05" facing="0"/>
   </human>
 </scene>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <span>
 
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/hand_sensors.h"
@@ -45,7 +46,9 @@ std::string GraspTarget::describe() const {
     std::snprintf(buf, sizeof buf,
                   "palm facing (%.2f, %.2f, %.2f) at %+.0f%% of the half length, thumb %s the axis, tilted %+.0f deg", a.x(),
                   a.y(), a.z(), 100 * along, thumb_along_axis ? "along" : "against", tilt);
-  return buf;
+  std::string d = buf;
+  if (standoff > 0) d += ", standing off " + std::to_string(static_cast<int>(std::lround(standoff * 1000))) + " mm";
+  return d;
 }
 
 Eigen::Isometry3d palm_frame(const Body& body, char side) {
@@ -83,6 +86,9 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
   // approach, so the palm can come from the side or from above.
   if (part.primitive.kind == PrimitiveKind::Sphere && horizontal.norm() > 0.5) axis = up.cross(horizontal).normalized();
   const bool lying = std::abs(axis.dot(up)) < 0.5;
+  // A lying part's axis points away from the shoulder, so that "along" < 0
+  // is the end nearer the body, whichever way the part was modelled.
+  if (lying && axis.dot(horizontal) < 0) axis = -axis;
   // The palm should face away from the shoulder, towards the body's midline,
   // and down onto a part lying on a support.
   Eigen::Vector3d preferred = 0.6 * horizontal + 0.8 * medial + (lying ? -1.5 : 0.0) * up;
@@ -103,7 +109,11 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
     // Along the axis: the middle, then higher and lower (a hand low on a
     // standing glass meets the table with its little finger).
     const double half = support_distance(part.primitive, part_from_world * axis);
-    for (double along : {0.0, 0.15, -0.15, 0.3, 0.45, -0.6, -0.8}) {
+    // A lying part may be held anywhere along it (a handle over a bench's
+    // edge only near its end).
+    static constexpr double kStanding[] = {0.0, 0.15, -0.15, 0.3, 0.45, -0.6, -0.8};
+    static constexpr double kLying[] = {0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6, 0.7, -0.7, 0.8, -0.8};
+    for (double along : lying ? std::span<const double>(kLying) : std::span<const double>(kStanding)) {
     const Eigen::Vector3d palm = centre + along * half * axis - distance * n;
     for (double tilt : {0.0, -10.0, 10.0, -20.0, 20.0, -30.0, 30.0, -40.0, 40.0}) {
       for (double sign : {1.0, -1.0}) {

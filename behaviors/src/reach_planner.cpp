@@ -23,25 +23,84 @@ namespace {
 class ClearanceCheck {
  public:
   ClearanceCheck(BehaviorContext& ctx, const Hand& hand, ObjectId target)
-      : ctx_(ctx), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
+      : ctx_(ctx), hand_(hand), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
         fingers_(detail::finger_dofs(hand)) {}
 
   /// `resting`: the hand may touch a support within the tolerance (at the
   /// grasp itself); on the way there it may not.
   bool clear(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
+    return blocker(q, finger_values, resting) == Blocker::None;
+  }
+
+  enum class Blocker { None, Target, Other };
+  /// What keeps the hand from being clear: nothing, only the target (the
+  /// hand is too close to it), or something else.
+  Blocker blocker(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
     scratch_.q = q;
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
     ctx_.actor.body->constrain(scratch_.q);
     forward_kinematics(*ctx_.actor.body, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
+    Blocker b = Blocker::None;
     for (const SensorContact& c : contacts_)
-      if (c.state == ContactState::Collide || (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support)))
-        return false;
-    return true;
+      if (c.state == ContactState::Collide || (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support))) {
+        if (c.object != target_) return Blocker::Other;
+        b = Blocker::Target;
+      }
+    return b;
+  }
+
+  /// Closes each of the type's active fingers alone from `preshape` towards
+  /// `closed` along a straight path in joint space, as the grasp will (paper
+  /// 002 §3.3, simplified): true when they meet the target before anything
+  /// else stops them (the table under a handle lying on it). A pinch needs
+  /// thumb and index; a wrap every active finger, opposed by the thumb or
+  /// the palm (stricter than what the grasp calls held: a wrap on two
+  /// fingers holds, but is not the grasp to plan for).
+  bool closes_on_target(const Eigen::VectorXd& q, const std::vector<double>& preshape,
+                        const std::vector<double>& closed, const GraspType& type) {
+    scratch_.q = q;
+    for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = preshape[k];
+    int reached_fingers = 0, other_fingers = 0;
+    bool thumb = false;
+    std::vector<SensorId> finger_sensors(4);
+    for (int f : type.active_fingers) {
+      if (f != 1) ++other_fingers;
+      std::size_t first = 0;
+      for (int g = 1; g < f; ++g) first += hand_.fingers[g - 1]->dofs.size();
+      const std::size_t count = hand_.fingers[f - 1]->dofs.size();
+      for (int k = 0; k < 4; ++k) finger_sensors[k] = sensors_[4 * (f - 1) + k];
+      bool reached = false, stopped = false;
+      constexpr int kSteps = 12;
+      for (int step = 1; step <= kSteps && !reached && !stopped; ++step) {
+        const double t = double(step) / kSteps;
+        for (std::size_t i = first; i < first + count; ++i)
+          scratch_.q[fingers_[i]] = preshape[i] + t * (closed[i] - preshape[i]);
+        ctx_.actor.body->constrain(scratch_.q);  // the next step sets this finger's values anew
+        forward_kinematics(*ctx_.actor.body, scratch_);
+        ctx_.world.query(finger_sensors, scratch_, contacts_);
+        for (const SensorContact& c : contacts_) {
+          if (c.object == target_) reached = true;
+          else if (c.state == ContactState::Collide) stopped = true;
+        }
+      }
+      for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
+      if (reached && f == 1) thumb = true;
+      else if (reached) ++reached_fingers;
+    }
+    if (type.reference == GraspReference::Pinch) return thumb && reached_fingers >= 1;
+    bool palm = false;
+    if (type.palm) {
+      forward_kinematics(*ctx_.actor.body, scratch_);
+      ctx_.world.query(std::span<const SensorId>(&sensors_.back(), 1), scratch_, contacts_);
+      for (const SensorContact& c : contacts_) palm = palm || c.object == target_;
+    }
+    return (thumb || palm) && reached_fingers == other_fingers;
   }
 
  private:
   BehaviorContext& ctx_;
+  const Hand& hand_;
   ObjectId target_;
   BodyState scratch_;
   std::vector<SensorId> sensors_;
@@ -63,6 +122,7 @@ std::string ReachPlan::describe() const {
   if (lift > 0) d += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
   if (lean > 0) d += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
   if (thumb_variant > 0) d += ", thumb placement " + std::to_string(thumb_variant);
+  if (opening > 0) d += ", pre-shape opened " + std::to_string(static_cast<int>(opening * 100)) + "% towards wide";
   return d;
 }
 
@@ -72,10 +132,22 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
   const BodyState& now = *ctx.actor.state;
-  // The type's postures, then its other thumb placements.
-  std::vector<HandPostures> variants;
-  for (int v = 0; v <= static_cast<int>(type.thumb_variants.size()); ++v)
-    variants.push_back(hand_postures(body, side, type, v));
+  // The type's postures, then its other thumb placements; each also with the
+  // pre-shape opened half and all the way to wide, for parts thinner than the
+  // pre-shape expects (a hammer's handle), paper 001 §4.3: the hand opens
+  // wider than the part.
+  struct Variant {
+    int thumb;
+    double opening;
+    HandPostures postures;
+  };
+  std::vector<Variant> variants;
+  for (double opening : {0.0, 0.5, 1.0})
+    for (int v = 0; v <= static_cast<int>(type.thumb_variants.size()); ++v) {
+      HandPostures p = hand_postures(body, side, type, v);
+      for (std::size_t i = 0; i < p.preshape.size(); ++i) p.preshape[i] += opening * (p.wide[i] - p.preshape[i]);
+      variants.push_back({v, opening, std::move(p)});
+    }
   std::vector<double> current;
   for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
@@ -90,7 +162,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
-  int reachable = 0, blocked_at = 0, blocked_pre = 0, blocked_path = 0;
+  int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
   std::vector<Eigen::Isometry3d> path;
   // Candidates of every lean, most natural first; leaning costs a little.
   constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
@@ -113,7 +185,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
                    [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
   {
     for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
-      const GraspTarget& c = candidates[i].first;
+      GraspTarget c = candidates[i].first;
       const BodyState& state = leaned_states[candidates[i].second];
       const double lean = kLeans[candidates[i].second];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
@@ -131,15 +203,37 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         continue;
       }
       ++reachable;
+      // The first hand posture clear of the scene at the grasp pose whose
+      // fingers close on the part; when only the part itself is in the way
+      // (the thenar against a thin handle), the palm stands off a little.
       int variant = -1;
-      for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v)
-        if (check.clear(q, variants[v].preshape)) variant = v;
+      bool clear_somewhere = false;
+      for (double standoff : {0.0, 0.01, 0.02}) {
+        bool only_target = false;
+        if (standoff > 0.0) {
+          Eigen::Isometry3d away = c.world_from_tool;
+          away.translation() -= standoff * c.approach;
+          if (!ik.solve(state, away, q, start).converged()) break;
+        }
+        for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v) {
+          const auto b = check.blocker(q, variants[v].postures.preshape);
+          only_target = only_target || b == ClearanceCheck::Blocker::Target;
+          if (b != ClearanceCheck::Blocker::None) continue;
+          clear_somewhere = true;
+          if (check.closes_on_target(q, variants[v].postures.preshape, variants[v].postures.closed, type)) {
+            variant = v;
+            c.standoff = standoff;
+            c.world_from_tool.translation() -= standoff * c.approach;
+          }
+        }
+        if (variant >= 0 || !only_target) break;
+      }
       if (variant < 0) {
-        ++blocked_at;
+        ++(clear_somewhere ? blocked_closing : blocked_at);
         continue;
       }
-      const std::vector<double>& wide = variants[variant].wide;
-      const std::vector<double>& preshape = variants[variant].preshape;
+      const std::vector<double>& wide = variants[variant].postures.wide;
+      const std::vector<double>& preshape = variants[variant].postures.preshape;
       Eigen::Isometry3d pre = c.world_from_tool;
       pre.translation() += -approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
       Eigen::VectorXd q_pre = q;
@@ -208,7 +302,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         if (!ok) continue;
         path = way;
         plan.target = c;
-        plan.thumb_variant = variant;
+        plan.thumb_variant = variants[variant].thumb;
+        plan.opening = variants[variant].opening;
         plan.lean = lean;
         plan.lift = lift;
         --blocked_path;
@@ -217,11 +312,12 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     }
   }
   if (path.empty() && reachable > 0) {
-    char buf[240];
+    char buf[320];
     std::snprintf(buf, sizeof buf,
                   "no collision-free way to grasp part '%s' of '%s': of %d reachable hand poses, %d touch the scene, "
-                  "%d have no clear pre-grasp pose, %d no clear path",
-                  part.name.c_str(), object.name.c_str(), reachable, blocked_at, blocked_pre, blocked_path);
+                  "%d would close on too few fingers, %d have no clear pre-grasp pose, %d no clear path",
+                  part.name.c_str(), object.name.c_str(), reachable, blocked_at, blocked_closing, blocked_pre,
+                  blocked_path);
     best_reason = buf;
   }
 

@@ -19,6 +19,7 @@ struct ReachPlan {
   double lean = 0.0;   ///< trunk flexion (deg), split between vl1 and vt6
   double lift = 0.0;   ///< m the via point is raised above the pre-grasp pose
   int thumb_variant = 0;
+  double opening = 0.0;  ///< how far the pre-shape is opened towards the wide posture (0..1)
   std::string failure;  ///< why there is no plan
 
   bool found() const { return !path.empty(); }

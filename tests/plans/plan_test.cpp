@@ -271,6 +271,29 @@ TEST(Examples, TheBallIsHeldInForceClosure) {
 INSTANTIATE_TEST_SUITE_P(Kitchen, ExamplePlans,
                          ::testing::Values("take_ball.xml", "take_mug.xml", "take_bottle.xml"));
 
+TEST(Examples, TakeTheHammerByItsHandle) {
+  const Plan plan = load_plan(kExamples + "/take_hammer.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), 1u);
+  const GraspRecord& g = r.grasps[0];
+  EXPECT_EQ(g.part, "handle");
+  // A wrap: every finger round the handle, where it sticks out over the bench.
+  EXPECT_EQ(g.touching_fingers, (std::vector<int>{1, 2, 3, 4, 5}));
+  const Eigen::Isometry3d hammer = r.recording.frames.front().objects[1];
+  for (const GraspContact& c : g.contacts) {
+    const Eigen::Vector3d local = hammer.inverse() * c.contact.point;  // handle along local x, -0.15 .. 0.15 m
+    EXPECT_LT(local.x(), 0.15 + 0.002) << c.sensor << " is on the head, not the handle";
+    if (c.finger >= 2) {
+      EXPECT_LT(c.contact.point.z(), 0.12) << c.sensor << " is over the bench, not past its edge";
+    }
+  }
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+  const double lifted = r.recording.frames.back().objects[1].translation().y() - hammer.translation().y();
+  EXPECT_NEAR(lifted, 0.10, 0.01);
+}
+
 TEST(Examples, PinchThePen) {
   const Plan plan = load_plan(kExamples + "/pinch_pen.xml");
   const RunResult r = run_plan(plan);

@@ -29,6 +29,7 @@ struct GraspTarget {
   double along = 0.0;                                ///< place along the part's axis, fraction of its half length
   double tilt = 0.0;                                 ///< wrap: thumb tilt about the palm normal (deg)
   bool thumb_along_axis = true;                      ///< wrap: thumb along (or against) the axis
+  double standoff = 0.0;  ///< m the palm was moved back along the approach (world_from_tool includes it)
 
   /// "palm facing (0.82, 0.00, 0.57) at +45% of the half length, thumb along the axis, tilted +10 deg"
   std::string describe() const;
