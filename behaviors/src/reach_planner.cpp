@@ -167,27 +167,32 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // Candidates of every lean, most natural first; leaning costs a little.
   constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
   std::vector<BodyState> leaned_states;
-  std::vector<std::pair<GraspTarget, int>> candidates;
+  // Candidates are (cost, pose, lean) keys: thousands of them are sorted,
+  // and few are ever looked at.
+  struct Candidate {
+    double cost;
+    int pose, lean;
+  };
+  std::vector<Candidate> candidates;
   // The candidate poses depend on the part, not on the lean: made once.
   const std::vector<GraspTarget> poses = grasp_candidates(body, now, side, object, part, type);
+  candidates.reserve(5 * poses.size());
   for (int l = 0; l < 5; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
     body.constrain(state.q);
     forward_kinematics(body, state);
-    for (const GraspTarget& c : poses) {
-      candidates.emplace_back(c, l);
-      candidates.back().first.cost += 0.006 * kLeans[l];
-    }
+    for (std::size_t p = 0; p < poses.size(); ++p)
+      candidates.push_back({poses[p].cost + 0.006 * kLeans[l], static_cast<int>(p), l});
     leaned_states.push_back(std::move(state));
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   {
     for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
-      GraspTarget c = candidates[i].first;
-      const BodyState& state = leaned_states[candidates[i].second];
-      const double lean = kLeans[candidates[i].second];
+      GraspTarget c = poses[candidates[i].pose];
+      c.cost = candidates[i].cost;
+      const BodyState& state = leaned_states[candidates[i].lean];
+      const double lean = kLeans[candidates[i].lean];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, start);
@@ -215,9 +220,16 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
           away.translation() -= standoff * c.approach;
           if (!ik.solve(state, away, q, start).converged()) break;
         }
+        // Variants come by opening, each with every thumb placement: a wider
+        // opening is tried only when the part itself was in the way.
+        const int thumbs = static_cast<int>(type.thumb_variants.size()) + 1;
+        bool target_in_way = false;
         for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v) {
+          if (v % thumbs == 0 && v > 0 && !target_in_way) break;
+          if (v % thumbs == 0) target_in_way = false;
           const auto b = check.blocker(q, variants[v].postures.preshape);
           only_target = only_target || b == ClearanceCheck::Blocker::Target;
+          target_in_way = target_in_way || b == ClearanceCheck::Blocker::Target;
           if (b != ClearanceCheck::Blocker::None) continue;
           clear_somewhere = true;
           if (check.closes_on_target(q, variants[v].postures.preshape, variants[v].postures.closed, type)) {

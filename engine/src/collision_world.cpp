@@ -12,6 +12,12 @@
 // keeps the deepest point of each manifold with distance <= 0 (Bullet also
 // reports positive distances up to its breaking threshold, and a mesh gives
 // a point per overlapping triangle).
+// A sensor is a sphere: what it meets in an object depends only on where its
+// centre is in the object's frame. The pass remembers that, per pair, with
+// the result in the object's frame, and skips the narrow phase of a pair
+// whose centre has not moved (1 nm) since: the fingers that have stopped on
+// a part, and every sensor against the object the hand holds (the held
+// phase walked the glass's triangle tree 40 times a tick for the same answer).
 
 #include "prehend/engine/collision_world.h"
 
@@ -142,15 +148,65 @@ struct CollisionWorld::Impl {
     btCollisionObject object;
   };
 
+  // What a sensor met in an object, in the object's frame, and where the
+  // sensor's centre was then.
+  struct PairMemo {
+    int object;
+    Eigen::Vector3d centre;
+    bool touching;
+    Eigen::Vector3d point, normal;  // object frame
+    double depth;
+  };
+  struct Pending {
+    int sensor, object;
+    Eigen::Vector3d centre;
+  };
+  // Runs the narrow phase only for sensor-object pairs whose relative
+  // placement changed; the others' results come from the memo.
+  struct Dispatcher : btCollisionDispatcher {
+    Impl* impl;
+    Dispatcher(btCollisionConfiguration* c, Impl* i) : btCollisionDispatcher(c), impl(i) { setNearCallback(&near); }
+    static void near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info);
+  };
+
   btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher{&configuration};
+  Dispatcher dispatcher{&configuration, this};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
   std::vector<std::unique_ptr<Body>> objects;
   std::vector<std::unique_ptr<Sensor>> sensors;
+  std::vector<std::vector<PairMemo>> memo;        // per sensor, for detect()
+  std::vector<std::vector<PairMemo>> query_memo;  // per sensor, for query()
+  std::vector<btCollisionObject*> overlapping;    // query() scratch
+  std::vector<SensorContact> remembered;    // this pass: pairs answered from the memo
+  std::vector<Pending> computed;            // this pass: pairs sent to the narrow phase
+  double tolerance = 0.0;
 };
 
+void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info) {
+  Impl& impl = *static_cast<Dispatcher&>(d).impl;
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  if (a->getUserIndex() == kRoleSensor) std::swap(a, b);
+  if (b->getUserIndex() == kRoleSensor && a->getUserIndex() == kRoleObject) {
+    const int sensor = b->getUserIndex2(), object = a->getUserIndex2();
+    const Eigen::Vector3d centre = eig(a->getWorldTransform().invXform(b->getWorldTransform().getOrigin()));
+    for (const PairMemo& m : impl.memo[sensor]) {
+      if (m.object != object || (m.centre - centre).squaredNorm() > 1e-18) continue;
+      if (m.touching) {
+        const Eigen::Isometry3d pose = eig(a->getWorldTransform());
+        const ContactState state = m.depth > impl.tolerance ? ContactState::Collide : ContactState::Contact;
+        impl.remembered.push_back({sensor, object, state, pose * m.point, pose.linear() * m.normal, m.depth});
+      }
+      return;
+    }
+    impl.computed.push_back({sensor, object, centre});
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, d, info);
+}
+
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()), tolerance_(scene.tolerance) {
+  impl_->tolerance = tolerance_;
   impl_->world.setForceUpdateAllAabbs(false);  // static objects keep their bounds
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
@@ -220,6 +276,8 @@ SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs)
     s->object.setUserIndex2(sensor_count());
     impl_->world.addCollisionObject(&s->object, kSensor, kObject | kHeldExact);
     impl_->sensors.push_back(std::move(s));
+    impl_->memo.emplace_back();
+    impl_->query_memo.emplace_back();
     sensors_.push_back({def, human, ContactState::NotCollide});
   }
   contacts_.reserve(contacts_.capacity() + 4 * defs.size());
@@ -294,6 +352,8 @@ void CollisionWorld::detect() {
 
   btDispatcher& dispatcher = impl_->dispatcher;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
+  impl_->remembered.clear();
+  impl_->computed.clear();
   impl_->world.performDiscreteCollisionDetection();
 
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
@@ -334,6 +394,27 @@ void CollisionWorld::detect() {
   }
   auto by_pair = [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); };
   std::sort(contacts_.begin(), contacts_.end(), by_pair);
+  // Remember what the narrow phase found (or did not) for the pairs it ran.
+  for (const Impl::Pending& p : impl_->computed) {
+    const SensorContact key{p.sensor, p.object, ContactState::NotCollide, {}, {}, 0.0};
+    const auto found = std::lower_bound(contacts_.begin(), contacts_.end(), key, by_pair);
+    const bool touching = found != contacts_.end() && found->sensor == p.sensor && found->object == p.object;
+    Impl::PairMemo m{p.object, p.centre, touching, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
+    if (touching) {
+      const Eigen::Isometry3d object_from_world = object_pose(p.object).inverse();
+      m.point = object_from_world * found->point;
+      m.normal = object_from_world.linear() * found->normal;
+      m.depth = found->depth;
+    }
+    std::vector<Impl::PairMemo>& memo = impl_->memo[p.sensor];
+    const auto slot = std::find_if(memo.begin(), memo.end(), [&](const Impl::PairMemo& e) { return e.object == p.object; });
+    if (slot == memo.end()) memo.push_back(m);
+    else *slot = m;
+  }
+  if (!impl_->remembered.empty()) {
+    contacts_.insert(contacts_.end(), impl_->remembered.begin(), impl_->remembered.end());
+    std::sort(contacts_.begin(), contacts_.end(), by_pair);
+  }
   std::sort(object_contacts_.begin(), object_contacts_.end(),
             [](const auto& x, const auto& y) { return std::tie(x.held, x.other) < std::tie(y.held, y.other); });
 
@@ -397,7 +478,22 @@ struct DeepestPerObject : btCollisionWorld::ContactResultCallback {
 
 }  // namespace
 
+// The objects whose bounds overlap a sensor's, that a sensor may touch.
+struct SensorOverlaps : btBroadphaseAabbCallback {
+  std::vector<btCollisionObject*>* out;
+  bool process(const btBroadphaseProxy* proxy) override {
+    if ((proxy->m_collisionFilterGroup & (kObject | kHeldExact)) && (proxy->m_collisionFilterMask & kSensor))
+      out->push_back(static_cast<btCollisionObject*>(proxy->m_clientObject));
+    return true;
+  }
+};
+
 void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state, std::vector<SensorContact>& out) const {
+  // As contactTest() does (broadphase bounds, then each pair's narrow
+  // phase), but a pair whose sphere centre in the object's frame is where it
+  // was at this pair's last query gives that query's answer: a finger's
+  // look-ahead moves only its distal segments, a hand's thumb placements
+  // leave the other fingers where they were.
   out.clear();
   for (SensorId id : ids) {
     btCollisionObject& object = impl_->sensors.at(id)->object;
@@ -406,15 +502,44 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
     btTransform t = btTransform::getIdentity();
     t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
     object.setWorldTransform(t);
-    DeepestPerObject callback;
-    callback.m_collisionFilterGroup = kSensor;
-    callback.m_collisionFilterMask = kObject | kHeldExact;
-    callback.sensor = &object;
-    callback.sensor_id = id;
-    callback.tolerance = tolerance_;
-    callback.out = &out;
-    callback.first = out.size();
-    impl_->world.contactTest(&object, callback);
+    btVector3 lo, hi;
+    object.getCollisionShape()->getAabb(t, lo, hi);
+    impl_->overlapping.clear();
+    SensorOverlaps overlaps;
+    overlaps.out = &impl_->overlapping;
+    impl_->broadphase.aabbTest(lo, hi, overlaps);
+    std::vector<Impl::PairMemo>& memo = impl_->query_memo[id];
+    for (btCollisionObject* other : impl_->overlapping) {
+      const int oid = other->getUserIndex2();
+      const Eigen::Vector3d centre = eig(other->getWorldTransform().invXform(t.getOrigin()));
+      auto slot = std::find_if(memo.begin(), memo.end(), [&](const Impl::PairMemo& m) { return m.object == oid; });
+      if (slot != memo.end() && (slot->centre - centre).squaredNorm() <= 1e-18) {
+        if (slot->touching) {
+          const Eigen::Isometry3d pose = eig(other->getWorldTransform());
+          const ContactState st = slot->depth > tolerance_ ? ContactState::Collide : ContactState::Contact;
+          out.push_back({id, oid, st, pose * slot->point, pose.linear() * slot->normal, slot->depth});
+        }
+        continue;
+      }
+      DeepestPerObject callback;
+      callback.m_collisionFilterGroup = kSensor;
+      callback.m_collisionFilterMask = kObject | kHeldExact;
+      callback.sensor = &object;
+      callback.sensor_id = id;
+      callback.tolerance = tolerance_;
+      callback.out = &out;
+      callback.first = out.size();
+      impl_->world.contactPairTest(&object, other, callback);
+      Impl::PairMemo m{oid, centre, out.size() > callback.first, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
+      if (m.touching) {
+        const Eigen::Isometry3d object_from_world = eig(other->getWorldTransform()).inverse();
+        m.point = object_from_world * out.back().point;
+        m.normal = object_from_world.linear() * out.back().normal;
+        m.depth = out.back().depth;
+      }
+      if (slot == memo.end()) memo.push_back(m);
+      else *slot = m;
+    }
     object.setWorldTransform(saved);
   }
   std::sort(out.begin(), out.end(),

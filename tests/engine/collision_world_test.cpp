@@ -149,6 +149,52 @@ TEST(SensorContactStates, ManyTrianglesGiveOneContactPerObject) {
   EXPECT_NEAR(world.contacts()[0].point.x(), 0.035, 2e-4);
 }
 
+// A pass remembers each sensor-object answer with the sensor's centre in
+// the object's frame: the same relative placement must give the same answer
+// carried along with the object, any other placement a fresh one.
+TEST(SensorContactStates, RememberedAnswersFollowTheObjectAndExpireWhenTheSensorMoves) {
+  const Scene s = one_object(cylinder_mesh(0.035, 0.12, 64));
+  CollisionWorld world(s);
+  LoneSensor probe;
+  const SensorDef def{"probe", 0, Vector3d::Zero(), 0.01, SensorKind::Segment, 2, 'r'};
+  world.add_sensors(0, std::span(&def, 1));
+  auto pass = [&](const Vector3d& at) {
+    probe.place(at);
+    world.update_human(0, probe.state);
+    world.detect();
+    std::vector<SensorContact> q;
+    const SensorId id = 0;
+    world.query(std::span(&id, 1), probe.state, q);
+    EXPECT_EQ(q.size(), world.contacts().size());
+    if (!q.empty()) {
+      EXPECT_NEAR(q[0].depth, world.contacts()[0].depth, 1e-6);  // query and detect agree
+    }
+    return std::vector<SensorContact>(world.contacts().begin(), world.contacts().end());
+  };
+  const Vector3d at(0.035 + 0.0095, 0.01, 0.0);  // 0.5 mm in
+  const auto first = pass(at);
+  ASSERT_EQ(first.size(), 1u);
+  const auto again = pass(at);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].point, first[0].point);
+  EXPECT_EQ(again[0].depth, first[0].depth);
+  // Object and sensor moved together (what a held object does): same answer, moved.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Vector3d(0.1, 0.2, 0.3);
+  world.set_object_pose(0, pose);
+  const auto carried = pass(at + pose.translation());
+  ASSERT_EQ(carried.size(), 1u);
+  EXPECT_NEAR((carried[0].point - pose.translation() - first[0].point).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(carried[0].depth, first[0].depth, 1e-12);
+  // The sensor 2 mm deeper: a new answer (deeper than the tolerance now).
+  const auto deeper = pass(at + pose.translation() - Vector3d(0.002, 0, 0));
+  ASSERT_EQ(deeper.size(), 1u);
+  EXPECT_NEAR(deeper[0].depth, first[0].depth + 0.002, 2e-4);
+  EXPECT_EQ(deeper[0].state, ContactState::Collide);
+  // And clear of it: nothing.
+  EXPECT_TRUE(pass(at + pose.translation() + Vector3d(0.01, 0, 0)).empty());
+}
+
 class HandInScene : public ::testing::Test {
  protected:
   HandInScene() : body_(make_body()), state_(body_) {
