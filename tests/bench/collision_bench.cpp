@@ -3,9 +3,14 @@
 // hand's palm rests on the glass and its fingers close over 240 ticks (2 s at
 // 120 Hz), each finger stopping where one of its sensors first touches the
 // glass (as the grasp's motor programs will); the left hand hangs. Each pass
-// moves both hands' sensors and runs detect(). The peer in the same run is the plain approach: one
-// btCollisionWorld::contactTest per sensor (Prehend's query() path), which the
-// toolchain probe measured at about 77 us for 40 spheres.
+// moves both hands' sensors and runs detect(). Passes remember each pair's
+// answer while the sphere has not moved relative to the object (stopped
+// fingers, the hanging hand): the "Moving" case shifts the whole body by a
+// micrometre every pass, so every pair's narrow phase runs, as when nothing
+// is at rest. The peer in the same run is the per-sensor approach of
+// query(): a broadphase bounds test and each overlapping pair's narrow phase
+// per sensor, as btCollisionWorld::contactTest does (the toolchain probe
+// measured contactTest at about 77 us for 40 spheres), on the moving poses.
 
 #include <benchmark/benchmark.h>
 
@@ -28,7 +33,7 @@ using namespace prehend;
 struct Kitchen {
   Scene scene = load_scene(PREHEND_SOURCE_DIR "/assets/scenes/kitchen.xml");
   Body body = make_body(scene.find_human("alice")->measurements);
-  std::vector<BodyState> poses;
+  std::vector<BodyState> poses, moving;  // moving: each shifted 1 um further than the last
   CollisionWorld world{scene};
   std::vector<SensorId> all;
 
@@ -88,6 +93,12 @@ struct Kitchen {
       state = next;
       poses.push_back(state);
     }
+    for (std::size_t i = 0; i < 4 * poses.size(); ++i) {
+      BodyState shifted = poses[i % poses.size()];
+      shifted.world_from_body.translation().x() += 1e-6 * double(i);
+      forward_kinematics(body, shifted);
+      moving.push_back(std::move(shifted));
+    }
   }
 };
 
@@ -102,13 +113,13 @@ void report_percentiles(benchmark::State& st, std::vector<double>& us) {
   st.counters["p99_us"] = us[us.size() * 99 / 100];
 }
 
-void BM_CollisionPass_TwoHands(benchmark::State& st) {
+void collision_pass(benchmark::State& st, const std::vector<BodyState>& poses) {
   Kitchen& k = kitchen();
   std::vector<double> us;
   us.reserve(1 << 20);
   std::size_t tick = 0, contacts = 0;
   for (auto _ : st) {
-    const BodyState& pose = k.poses[tick++ % k.poses.size()];
+    const BodyState& pose = poses[tick++ % poses.size()];
     const auto t0 = std::chrono::steady_clock::now();
     k.world.update_human(0, pose);
     k.world.detect();
@@ -120,6 +131,9 @@ void BM_CollisionPass_TwoHands(benchmark::State& st) {
   report_percentiles(st, us);
 }
 
+void BM_CollisionPass_TwoHands(benchmark::State& st) { collision_pass(st, kitchen().poses); }
+void BM_CollisionPass_TwoHands_Moving(benchmark::State& st) { collision_pass(st, kitchen().moving); }
+
 void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
   Kitchen& k = kitchen();
   std::vector<SensorContact> out;
@@ -128,7 +142,7 @@ void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
   us.reserve(1 << 20);
   std::size_t tick = 0;
   for (auto _ : st) {
-    const BodyState& pose = k.poses[tick++ % k.poses.size()];
+    const BodyState& pose = k.moving[tick++ % k.moving.size()];
     const auto t0 = std::chrono::steady_clock::now();
     k.world.query(k.all, pose, out);
     const auto t1 = std::chrono::steady_clock::now();
@@ -139,6 +153,7 @@ void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
 }
 
 BENCHMARK(BM_CollisionPass_TwoHands)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionPass_TwoHands_Moving)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CollisionPass_ContactTestPerSensor)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
