@@ -28,6 +28,7 @@ add_library(prehend_engine
   src/recording.cpp
   src/draw_list.cpp
   src/renderer.cpp
+  src/video.cpp
   src/grasp_quality.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
