@@ -29,6 +29,8 @@ add_library(prehend_engine
   src/draw_list.cpp
   src/renderer.cpp
   src/video.cpp
+  src/joint_naming.cpp
+  src/rig_import.cpp
   src/grasp_quality.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)

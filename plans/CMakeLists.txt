@@ -8,6 +8,7 @@ add_library(prehend_plans
   src/plan_file.cpp
   src/run.cpp
   src/report.cpp
+  src/saved_run.cpp
 )
 add_library(prehend::plans ALIAS prehend_plans)
 target_include_directories(prehend_plans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

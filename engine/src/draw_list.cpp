@@ -5,6 +5,8 @@
 #include <mutex>
 #include <numbers>
 
+#include "prehend/engine/error.h"
+
 namespace prehend {
 namespace {
 
@@ -112,28 +114,40 @@ Eigen::Vector4f color_of(const std::string& segment) {
 
 void add_primitive(DrawList& list, const Primitive& p, const Eigen::Isometry3d& pose, const Eigen::Vector4f& color) {
   const Eigen::Matrix4f world = placed(pose);
+  for (const PrimitivePiece& piece : primitive_pieces(p)) list.items.push_back({piece.mesh, world * piece.shape_from_mesh, color});
+}
+
+}  // namespace
+
+CameraPreset parse_camera(std::string_view name) {
+  if (name == "front") return CameraPreset::Front;
+  if (name == "side") return CameraPreset::Side;
+  if (name == "hand") return CameraPreset::Hand;
+  if (name == "follow") return CameraPreset::Follow;
+  throw InputError("unknown camera '" + std::string(name) + "' (known: front, side, hand, follow)");
+}
+
+std::vector<PrimitivePiece> primitive_pieces(const Primitive& p) {
+  std::vector<PrimitivePiece> out;
   switch (p.kind) {
     case PrimitiveKind::Box: {
       Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
       s.block<3, 3>(0, 0) = (2.0 * p.half_extents).cast<float>().asDiagonal();
-      list.items.push_back({unit_box_mesh(), world * s, color});
+      out.push_back({unit_box_mesh(), s});
       break;
     }
     case PrimitiveKind::Cylinder:
     case PrimitiveKind::Capsule: {
       const float r = float(p.radius), h = float(p.half_height);
-      list.items.push_back({unit_cylinder_mesh(), world * cylinder_between(Vector3f(0, -h, 0), Vector3f(0, h, 0), r), color});
+      out.push_back({unit_cylinder_mesh(), cylinder_between(Vector3f(0, -h, 0), Vector3f(0, h, 0), r)});
       if (p.kind == PrimitiveKind::Capsule)
-        for (float y : {-h, h}) list.items.push_back({unit_sphere_mesh(), world * sphere_at(Vector3f(0, y, 0), r), color});
+        for (float y : {-h, h}) out.push_back({unit_sphere_mesh(), sphere_at(Vector3f(0, y, 0), r)});
       break;
     }
-    case PrimitiveKind::Sphere:
-      list.items.push_back({unit_sphere_mesh(), world * sphere_at(Vector3f::Zero(), float(p.radius)), color});
-      break;
+    case PrimitiveKind::Sphere: out.push_back({unit_sphere_mesh(), sphere_at(Vector3f::Zero(), float(p.radius))}); break;
   }
+  return out;
 }
-
-}  // namespace
 
 std::shared_ptr<const DrawMesh> unit_sphere_mesh() {
   static const std::shared_ptr<const DrawMesh> m = make_sphere(14, 20);
@@ -226,10 +240,20 @@ DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& 
     case CameraPreset::Side:
       list.camera = {at(-1.8f, 0.8f * s, 0.35f), at(0.0f, 0.55f * s, 0.3f), 40.0f};
       break;
-    case CameraPreset::Hand: {
-      const auto wrist = body.find_joint("r_radiocarpal");
-      const Vector3f target = wrist ? Vector3f(state.world_from_joint[*wrist].translation().cast<float>()) : at(0, s * 0.5f, 0.3f);
-      list.camera = {target + body_frame.linear() * Vector3f(0.25f, 0.12f, 0.32f), target, 40.0f};
+    case CameraPreset::Hand:
+    case CameraPreset::Follow: {
+      const char side = options.hand == 'l' ? 'l' : 'r';
+      const auto wrist = body.find_joint(std::string(1, side) + "_radiocarpal");
+      const Vector3f hand = wrist ? Vector3f(state.world_from_joint[*wrist].translation().cast<float>()) : at(0, s * 0.5f, 0.3f);
+      // From the front and the hand's outer side (mirrored for the left hand).
+      const float outward = side == 'l' ? 1.0f : -1.0f;
+      if (options.camera == CameraPreset::Hand) {
+        list.camera = {hand + body_frame.linear() * Vector3f(-0.25f * outward, 0.12f, 0.32f), hand, 40.0f};
+      } else {
+        const Vector3f chest = at(0.0f, 0.72f * s, 0.0f);
+        const Vector3f target = 0.6f * hand + 0.4f * chest;
+        list.camera = {target + body_frame.linear() * Vector3f(-0.55f * outward, 0.35f, 0.95f), target, 40.0f};
+      }
       break;
     }
   }

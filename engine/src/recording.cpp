@@ -75,7 +75,7 @@ Eigen::Vector3d zxy_angles(const Eigen::Matrix3d& r) {
   return {z, x, y};
 }
 
-void write_bvh(const std::string& path, const Body& body, const Recording& recording) {
+void write_bvh(const std::string& path, const Body& body, const Recording& recording, JointNaming naming) {
   std::string out = "HIERARCHY\n";
   // Children of each joint, in depth-first order.
   std::vector<std::vector<JointId>> children(body.joint_count());
@@ -94,7 +94,7 @@ void write_bvh(const std::string& path, const Body& body, const Recording& recor
       for (std::string_view p : parts) out += p;
       out += '\n';
     };
-    line({j == 0 ? "ROOT " : "JOINT ", body.joint_name(j)});
+    line({j == 0 ? "ROOT " : "JOINT ", export_joint_name(body.joint_name(j), naming)});
     line({"{"});
     line({"  OFFSET ", vec(j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(body.offset(j)))});
     line({j == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"

@@ -8,6 +8,7 @@
 #include <GL/glext.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -97,30 +98,60 @@ struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> buffer;
   GLuint program = 0, vao = 0;
+  int samples = 0;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;  // multisampled target, resolved into OSMesa's buffer
   struct Gpu {
     GLuint vertices, normals, indices;
     GLsizei count;
   };
+  // Static meshes stay on the GPU while someone else holds them; dynamic
+  // ones (a frame's posed skin) reuse one set of buffers per slot.
   std::map<const DrawMesh*, std::pair<std::shared_ptr<const DrawMesh>, Gpu>> meshes;
+  std::vector<Gpu> streams;
+
+  static void fill(Gpu& g, const DrawMesh& mesh, GLenum usage) {
+    glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
+    glBufferData(GL_ARRAY_BUFFER, mesh.positions.size() * sizeof(Eigen::Vector3f), mesh.positions.data(), usage);
+    glBindBuffer(GL_ARRAY_BUFFER, g.normals);
+    glBufferData(GL_ARRAY_BUFFER, mesh.normals.size() * sizeof(Eigen::Vector3f), mesh.normals.data(), usage);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(unsigned), mesh.indices.data(), usage);
+    g.count = static_cast<GLsizei>(mesh.indices.size());
+  }
+  static Gpu make() {
+    Gpu g{};
+    glGenBuffers(1, &g.vertices);
+    glGenBuffers(1, &g.normals);
+    glGenBuffers(1, &g.indices);
+    return g;
+  }
 
   const Gpu& upload(const std::shared_ptr<const DrawMesh>& mesh) {
     if (auto it = meshes.find(mesh.get()); it != meshes.end()) return it->second.second;
-    Gpu g{};
-    glGenBuffers(1, &g.vertices);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
-    glBufferData(GL_ARRAY_BUFFER, mesh->positions.size() * sizeof(Eigen::Vector3f), mesh->positions.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &g.normals);
-    glBindBuffer(GL_ARRAY_BUFFER, g.normals);
-    glBufferData(GL_ARRAY_BUFFER, mesh->normals.size() * sizeof(Eigen::Vector3f), mesh->normals.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &g.indices);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh->indices.size() * sizeof(unsigned), mesh->indices.data(), GL_STATIC_DRAW);
-    g.count = static_cast<GLsizei>(mesh->indices.size());
+    // Forget meshes nobody else holds any more.
+    for (auto it = meshes.begin(); it != meshes.end();) {
+      if (it->second.first.use_count() > 1) {
+        ++it;
+        continue;
+      }
+      const Gpu& g = it->second.second;
+      const GLuint buffers[] = {g.vertices, g.normals, g.indices};
+      glDeleteBuffers(3, buffers);
+      it = meshes.erase(it);
+    }
+    Gpu g = make();
+    fill(g, *mesh, GL_STATIC_DRAW);
     return meshes.emplace(mesh.get(), std::make_pair(mesh, g)).first->second.second;
+  }
+
+  const Gpu& stream(std::size_t slot, const DrawMesh& mesh) {
+    while (streams.size() <= slot) streams.push_back(make());
+    fill(streams[slot], mesh, GL_STREAM_DRAW);
+    return streams[slot];
   }
 };
 
-Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(int width, int height, int samples) : impl_(std::make_unique<Impl>()) {
   impl_->width = width;
   impl_->height = height;
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
@@ -136,6 +167,24 @@ Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
   glAttachShader(impl_->program, compile(GL_FRAGMENT_SHADER, kFragment));
   glLinkProgram(impl_->program);
   glGenVertexArrays(1, &impl_->vao);
+  // Anti-aliasing: a multisampled framebuffer, resolved by a blit.
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  impl_->samples = std::min(samples, int(max_samples));
+  if (impl_->samples > 1) {
+    glGenFramebuffers(1, &impl_->fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo);
+    glGenRenderbuffers(1, &impl_->color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, impl_->color_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, impl_->samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, impl_->color_rb);
+    glGenRenderbuffers(1, &impl_->depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, impl_->depth_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, impl_->samples, GL_DEPTH24_STENCIL8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, impl_->depth_rb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) impl_->samples = 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
@@ -148,6 +197,7 @@ Renderer::~Renderer() {
 Image Renderer::render(const DrawList& list) {
   Impl& r = *impl_;
   OSMesaMakeCurrent(r.context, r.buffer.data(), GL_UNSIGNED_BYTE, r.width, r.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, r.samples > 1 ? r.fbo : 0);
   glViewport(0, 0, r.width, r.height);
   glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -158,8 +208,9 @@ Image Renderer::render(const DrawList& list) {
   glUniformMatrix4fv(glGetUniformLocation(r.program, "view_projection"), 1, GL_FALSE, vp.data());
   glUniform3fv(glGetUniformLocation(r.program, "eye"), 1, list.camera.eye.data());
   const GLint model = glGetUniformLocation(r.program, "model"), color = glGetUniformLocation(r.program, "color");
+  std::size_t slot = 0;
   for (const DrawItem& item : list.items) {
-    const Impl::Gpu& g = r.upload(item.mesh);
+    const Impl::Gpu& g = item.dynamic ? r.stream(slot++, *item.mesh) : r.upload(item.mesh);
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     glEnableVertexAttribArray(0);
@@ -170,6 +221,12 @@ Image Renderer::render(const DrawList& list) {
     glUniformMatrix4fv(model, 1, GL_FALSE, item.world_from_mesh.data());
     glUniform4fv(color, 1, item.color.data());
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+  }
+  if (r.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, r.width, r.height, 0, 0, r.width, r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
   Image image{r.width, r.height, std::vector<std::uint8_t>(r.buffer.size())};

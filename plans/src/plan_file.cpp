@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -55,6 +56,15 @@ std::string known_elements() {
   return list;
 }
 
+}  // namespace
+
+const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names{"front", "side", "hand", "follow"};
+  return names;
+}
+
+namespace {
+
 class PlanParser {
  public:
   PlanParser(std::string file, std::string base_dir) : r_(std::move(file)), base_dir_(std::move(base_dir)) {}
@@ -63,11 +73,17 @@ class PlanParser {
     tinyxml2::XMLDocument doc;
     r_.parse(doc, text);
     const XMLElement* root = &r_.root(doc, "plan", kPlanFormatVersion);
-    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit"});
+    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit", "camera"});
     Plan plan;
     plan.file = r_.file();
     plan.name = r_.text(*root, "name").value_or("");
     plan.time_limit = r_.positive(*root, "time_limit", Quantity::Duration).value_or(60.0);
+    if (auto camera = r_.text(*root, "camera")) {
+      const auto& known = camera_names();
+      if (std::find(known.begin(), known.end(), *camera) == known.end())
+        r_.fail(*root, "camera must be one of front, side, hand, follow; got '" + *camera + "'");
+      plan.camera = *camera;
+    }
     const std::string scene_file = r_.required_text(*root, "scene");
     const std::string scene_path = (std::filesystem::path(base_dir_) / scene_file).lexically_normal().string();
     if (!std::filesystem::is_regular_file(scene_path)) r_.fail(*root, "scene file '" + scene_path + "' not found");
@@ -336,7 +352,11 @@ std::string plan_schema() {
        "      <xs:attribute name=\"scene\" type=\"xs:string\" use=\"required\"/>\n"
        "      <xs:attribute name=\"human\" type=\"xs:string\"/>\n"
        "      <xs:attribute name=\"time_limit\" type=\"quantity\"/>\n"
-       "    </xs:complexType>\n  </xs:element>\n</xs:schema>\n";
+       "      <xs:attribute name=\"camera\" type=\"camera\"/>\n"
+       "    </xs:complexType>\n  </xs:element>\n"
+       "  <xs:simpleType name=\"camera\">\n    <xs:restriction base=\"xs:string\">\n";
+  for (const std::string& c : camera_names()) x += "      <xs:enumeration value=\"" + c + "\"/>\n";
+  x += "    </xs:restriction>\n  </xs:simpleType>\n</xs:schema>\n";
   return x;
 }
 

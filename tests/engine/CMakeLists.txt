@@ -9,10 +9,12 @@ add_executable(engine_tests
   recording_test.cpp
   render_test.cpp
   grasp_quality_test.cpp
+  rig_import_test.cpp
 )
 find_package(assimp REQUIRED)
 target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(engine_tests PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(engine_allocation_tests allocation_test.cpp)

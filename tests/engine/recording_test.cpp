@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <random>
 #include <sstream>
 
@@ -90,6 +91,41 @@ TEST(BvhExport, AssimpReadsBackEveryJointRotation) {
   const Eigen::Vector3d p = (rec.frames[3].world_from_body * Eigen::Translation3d(body.offset(0))).translation();
   EXPECT_NEAR(root->mPositionKeys[3].mValue.x, p.x(), 1e-5);
   EXPECT_NEAR(root->mPositionKeys[3].mValue.y, p.y(), 1e-5);
+  fs::remove(path);
+}
+
+TEST(BvhExport, NamingSchemesRenameEveryJoint) {
+  const Body body = make_body();
+  const Recording rec = random_recording(body, 2);
+  const fs::path path = fs::temp_directory_path() / "prehend_export_naming.bvh";
+  auto text = [&](JointNaming naming) {
+    write_bvh(path.string(), body, rec, naming);
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string rig = text(JointNaming::Rig), old = text(JointNaming::HAnimShort);
+  for (const char* name : {"ROOT Hips", "JOINT Spine1", "JOINT RightForeArm", "JOINT RightHand\n", "JOINT RightHandIndex1",
+                           "JOINT LeftHandPinky3", "JOINT RightHandThumb1", "JOINT LeftFoot"})
+    EXPECT_NE(rig.find(name), std::string::npos) << name;
+  for (const char* name : {"ROOT HumanoidRoot", "JOINT r_wrist", "JOINT r_index1", "JOINT l_pinky3", "JOINT r_thumb2", "JOINT l_ankle"})
+    EXPECT_NE(old.find(name), std::string::npos) << name;
+  EXPECT_EQ(rig.find("radiocarpal"), std::string::npos);
+  EXPECT_EQ(old.find("metacarpophalangeal"), std::string::npos);
+  // Every name stays unique.
+  std::istringstream lines(rig);
+  std::set<std::string> names;
+  int joints = 0;
+  for (std::string word, line; std::getline(lines, line);) {
+    std::istringstream l(line);
+    if (l >> word && (word == "JOINT" || word == "ROOT") && l >> word) {
+      names.insert(word);
+      ++joints;
+    }
+  }
+  EXPECT_EQ(joints, body.joint_count());
+  EXPECT_EQ(static_cast<int>(names.size()), body.joint_count());
   fs::remove(path);
 }
 

@@ -75,6 +75,12 @@ TEST(PlanFile, UnknownAttribute) {
   expect_error("<take object=\"glass\" speed=\"fast\"/>", 2, "unknown attribute 'speed' on <take> (allowed: start, object, part");
 }
 
+TEST(PlanFile, CameraIsOneOfThePresets) {
+  EXPECT_EQ(parse("<take object=\"glass\"/>", " camera=\"follow\"").camera, "follow");
+  EXPECT_EQ(parse("<take object=\"glass\"/>").camera, "");
+  expect_error("<take object=\"glass\"/>", 1, "camera must be one of front, side, hand, follow; got 'drone'", " camera=\"drone\"");
+}
+
 TEST(PlanFile, MissingObject) { expect_error("<grasp hand=\"right\"/>", 2, "<grasp> needs the attribute 'object'"); }
 
 TEST(PlanFile, UnknownObjectListsTheScenesObjects) {

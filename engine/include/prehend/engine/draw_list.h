@@ -23,9 +23,10 @@ struct DrawMesh {
 };
 
 struct DrawItem {
-  std::shared_ptr<const DrawMesh> mesh;
+  std::shared_ptr<const DrawMesh> mesh;  ///< kept on the GPU while it lives, unless `dynamic`
   Eigen::Matrix4f world_from_mesh = Eigen::Matrix4f::Identity();  ///< may scale
   Eigen::Vector4f color{0.8f, 0.8f, 0.8f, 1.0f};                 ///< RGBA, linear 0..1
+  bool dynamic = false;  ///< a mesh made for this frame only (the posed skin): streamed, not kept
 };
 
 struct Camera {
@@ -34,11 +35,16 @@ struct Camera {
   float fov_y_deg = 40.0f;
 };
 
-enum class CameraPreset { Front, Side, Hand };
+/// Front and Side frame the whole human at the table; Hand is a close-up of
+/// the grasping hand; Follow keeps that hand and the upper body in view.
+enum class CameraPreset { Front, Side, Hand, Follow };
+/// "front", "side", "hand", "follow"; throws InputError otherwise.
+CameraPreset parse_camera(std::string_view name);
 
 struct DrawOptions {
   bool sensors = false;  ///< draw the sensor spheres, coloured by contact state
   CameraPreset camera = CameraPreset::Front;
+  char hand = 'r';       ///< the hand the Hand and Follow cameras look at
 };
 
 struct DrawList {
@@ -57,6 +63,13 @@ DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& 
 std::shared_ptr<const DrawMesh> unit_sphere_mesh();
 std::shared_ptr<const DrawMesh> unit_cylinder_mesh();
 std::shared_ptr<const DrawMesh> unit_box_mesh();
+/// A primitive as unit meshes placed in its own frame (a capsule is a
+/// cylinder and two spheres).
+struct PrimitivePiece {
+  std::shared_ptr<const DrawMesh> mesh;
+  Eigen::Matrix4f shape_from_mesh;
+};
+std::vector<PrimitivePiece> primitive_pieces(const Primitive& primitive);
 /// A scene mesh with per-face normals (flat shading), cached per mesh.
 std::shared_ptr<const DrawMesh> draw_mesh(const std::shared_ptr<const TriangleMesh>& mesh);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "prehend/engine/body.h"
+#include "prehend/engine/joint_naming.h"
 
 namespace prehend {
 
@@ -40,8 +41,9 @@ void write_tracks_csv(const std::string& path, const Body& body, const Recording
 /// animation.bvh: the whole skeleton (offsets in metres), every joint with
 /// three rotation channels in Z-X-Y order (Zrotation Xrotation Yrotation,
 /// degrees), the root also with its position. Leaf joints end in an End Site
-/// at their segment's end.
-void write_bvh(const std::string& path, const Body& body, const Recording& recording);
+/// at their segment's end. Joints are named by `naming`.
+void write_bvh(const std::string& path, const Body& body, const Recording& recording,
+               JointNaming naming = JointNaming::HAnim);
 
 /// Z-X-Y Euler angles (rad) with r = Rz(z) Rx(x) Ry(y), as BVH's channel order.
 Eigen::Vector3d zxy_angles(const Eigen::Matrix3d& r);

@@ -1,7 +1,7 @@
 #pragma once
 // Off-screen rendering of a DrawList with OSMesa (llvmpipe, GL 3.3 core),
-// Blinn-Phong shading. One Renderer owns one GL context; images are RGBA,
-// top row first.
+// Blinn-Phong shading, multisample anti-aliasing. One Renderer owns one GL
+// context; images are RGBA, top row first.
 
 #include <cstdint>
 #include <memory>
@@ -19,8 +19,9 @@ struct Image {
 
 class Renderer {
  public:
-  /// Throws std::runtime_error when no GL context can be made.
-  Renderer(int width, int height);
+  /// `samples`: multisample anti-aliasing (up to what llvmpipe offers, 4;
+  /// 0 or 1: none). Throws std::runtime_error when no GL context can be made.
+  Renderer(int width, int height, int samples = 4);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
