@@ -6,6 +6,8 @@ add_executable(prehend
   body_command.cpp
   ik_command.cpp
   scene_command.cpp
+  export_command.cpp
+  outputs.cpp
   plan_command.cpp
   evaluate_command.cpp
   cli_support.cpp

@@ -17,5 +17,8 @@ Action add_scene_command(CLI::App& app);
 /// validate, run and schema: one action for the three.
 Action add_plan_commands(CLI::App& app);
 Action add_evaluate_command(CLI::App& app);
+/// render and export: from a saved run.
+Action add_render_command(CLI::App& app);
+Action add_export_command(CLI::App& app);
 
 }  // namespace prehend::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   const prehend::cli::Action scene = prehend::cli::add_scene_command(app);
   const prehend::cli::Action plans = prehend::cli::add_plan_commands(app);
   const prehend::cli::Action evaluate = prehend::cli::add_evaluate_command(app);
+  const prehend::cli::Action render = prehend::cli::add_render_command(app);
+  const prehend::cli::Action export_ = prehend::cli::add_export_command(app);
 
   try {
     app.parse(argc, argv);
@@ -36,6 +38,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("ik")) return ik();
     if (app.got_subcommand("scene")) return scene();
     if (app.got_subcommand("evaluate")) return evaluate();
+    if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("export")) return export_();
     if (app.got_subcommand("validate") || app.got_subcommand("run") || app.got_subcommand("schema")) return plans();
   } catch (const prehend::InputError& e) {
     std::cerr << "prehend: error: " << e.what() << "\n";

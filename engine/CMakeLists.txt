@@ -16,6 +16,7 @@ add_library(prehend_engine
   src/body_parameters.cpp
   src/anthropometry.cpp
   src/kinematics.cpp
+  src/body_mesh.cpp
   src/ik_result.cpp
   src/arm_ik.cpp
   src/finger_ik.cpp
@@ -31,6 +32,7 @@ add_library(prehend_engine
   src/video.cpp
   src/joint_naming.cpp
   src/rig_import.cpp
+  src/animation_export.cpp
   src/grasp_quality.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)

@@ -192,8 +192,27 @@ DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& 
   floor(1, 3) = -0.005f;
   list.items.push_back({unit_box_mesh(), floor, {0.62f, 0.60f, 0.56f, 1.0f}});
 
-  // The body: a capsule per segment.
-  for (JointId j = 0; j < body.joint_count(); ++j) {
+  // The body: its skin, posed (a mannequin's grey with skin-coloured hands),
+  // or a capsule per segment.
+  if (options.skin) {
+    const SkinnedMesh& skin = *options.skin;
+    std::vector<Vector3f> positions, normals;
+    pose_mesh(body, skin, state, positions, normals);
+    for (const SkinSurface& surface : skin.surfaces) {
+      auto m = std::make_shared<DrawMesh>();
+      m->positions.assign(positions.begin() + surface.first_vertex, positions.begin() + surface.first_vertex + surface.vertex_count);
+      m->normals.assign(normals.begin() + surface.first_vertex, normals.begin() + surface.first_vertex + surface.vertex_count);
+      m->indices.reserve(3 * surface.triangle_count);
+      for (unsigned t = surface.first_triangle; t < surface.first_triangle + surface.triangle_count; ++t)
+        for (unsigned v : skin.triangles[t]) m->indices.push_back(v - surface.first_vertex);
+      const Eigen::Vector4f color = surface.name == "body" ? Eigen::Vector4f(0.58f, 0.64f, 0.74f, 1.0f)
+                                                           : Eigen::Vector4f(0.87f, 0.67f, 0.55f, 1.0f);
+      DrawItem item{m, Eigen::Matrix4f::Identity(), color};
+      item.dynamic = true;
+      list.items.push_back(std::move(item));
+    }
+  }
+  for (JointId j = 0; j < body.joint_count() && !options.skin; ++j) {
     const double r = body.segment_radius(j);
     if (r <= 0.0 || body.segment_length(j) <= 1e-6) continue;
     const Vector3f a = state.world_from_joint[j].translation().cast<float>();
@@ -250,9 +269,9 @@ DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& 
       if (options.camera == CameraPreset::Hand) {
         list.camera = {hand + body_frame.linear() * Vector3f(-0.25f * outward, 0.12f, 0.32f), hand, 40.0f};
       } else {
-        const Vector3f chest = at(0.0f, 0.72f * s, 0.0f);
-        const Vector3f target = 0.6f * hand + 0.4f * chest;
-        list.camera = {target + body_frame.linear() * Vector3f(-0.55f * outward, 0.35f, 0.95f), target, 40.0f};
+        const Vector3f chest = at(0.0f, 0.78f * s, 0.0f);
+        const Vector3f target = 0.5f * hand + 0.5f * chest;
+        list.camera = {target + body_frame.linear() * Vector3f(-0.6f * outward, 0.45f, 1.45f), target, 40.0f};
       }
       break;
     }

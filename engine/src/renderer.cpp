@@ -248,6 +248,10 @@ void write_png(const std::string& path, const Image& image) {
     throw std::runtime_error("cannot write PNG '" + path + "'");
   }
   png_init_io(png, f);
+  // Fast compression: frames are written by the hundred; level 1 with the
+  // "sub" filter is about 4x faster than the default for 10-20 % more bytes.
+  png_set_compression_level(png, 1);
+  png_set_filter(png, 0, PNG_FILTER_SUB);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

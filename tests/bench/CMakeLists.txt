@@ -30,3 +30,10 @@ add_executable(quality_bench quality_bench.cpp)
 target_link_libraries(quality_bench PRIVATE prehend::engine benchmark::benchmark)
 add_test(NAME bench.quality_smoke COMMAND quality_bench --benchmark_min_time=0.01 --benchmark_filter=/4$)
 set_tests_properties(bench.quality_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_EpsilonAndVolume")
+
+# Rendering (1280x720, the skinned human) and exporting (60 s at 120 Hz).
+add_executable(output_bench output_bench.cpp)
+target_link_libraries(output_bench PRIVATE prehend::plans benchmark::benchmark)
+target_compile_definitions(output_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.output_smoke COMMAND output_bench --benchmark_min_time=0.01 --benchmark_filter=BM_Render/msaa:0/png:0)
+set_tests_properties(bench.output_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Render")

@@ -68,3 +68,28 @@ endif()
 prehend_cli_test(evaluate_cube 0 "\"force_closure\":true,\"epsilon\":0.44721359" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/cube_frictionless.json)
 prehend_cli_test(evaluate_antipodal 0 "\"force_closure\":false,\"epsilon\":0.0" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/antipodal.json)
 prehend_cli_test(evaluate_missing 2 "error: .*nope.json: cannot open the contacts file" evaluate nope.json)
+
+# Outputs of the take-the-glass run (cli.run_take_glass writes them): the
+# .glb passes the Khronos glTF validator; render and export work again from
+# the saved run.
+set(GLASS_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_take_glass)
+set_tests_properties(cli.run_take_glass PROPERTIES FIXTURES_SETUP glass_run)
+find_program(NODE node)
+if(NODE AND EXISTS ${PROJECT_SOURCE_DIR}/tools/gltf-validator/node_modules/gltf-validator)
+  add_test(NAME gltf.validator_take_glass
+           COMMAND ${NODE} ${PROJECT_SOURCE_DIR}/tools/gltf-validator/validate.mjs ${GLASS_OUT}/animation.glb)
+  set_tests_properties(gltf.validator_take_glass PROPERTIES FIXTURES_REQUIRED glass_run
+                       PASS_REGULAR_EXPRESSION "animation.glb: 0 errors, .* 1 animations, skinned \\(up to 4 influences\\)")
+else()
+  message(WARNING "node or the glTF validator is missing (run scripts/install-deps.sh): the .glb is not validated")
+endif()
+function(prehend_glass_test name expected_code pattern)
+  prehend_cli_test(${name} ${expected_code} "${pattern}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED glass_run)
+endfunction()
+prehend_glass_test(render_saved_run 0 "wrote 91 frames \\(64x48, 30 fps\\)" render ${GLASS_OUT} --frames --size 64x48)
+prehend_glass_test(render_nothing_asked 2 "error: render: say what to render: --frames and/or --video" render ${GLASS_OUT})
+prehend_glass_test(export_bvh_rig 0 "wrote .*animation.bvh" export ${GLASS_OUT} --format bvh --naming rig)
+prehend_glass_test(export_fbx_csv 0 "wrote .*animation.fbx.*wrote .*tracks.csv" export ${GLASS_OUT} --format fbx --format csv)
+prehend_cli_test(export_no_run 2 "error: .*run.prehend: no saved run here" export ${CMAKE_CURRENT_BINARY_DIR} --format glb)
+prehend_cli_test(export_bad_naming 2 "--naming: .*not in" export ${GLASS_OUT} --format bvh --naming maya)

@@ -10,6 +10,7 @@ add_executable(engine_tests
   render_test.cpp
   grasp_quality_test.cpp
   rig_import_test.cpp
+  animation_export_test.cpp
 )
 find_package(assimp REQUIRED)
 target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)

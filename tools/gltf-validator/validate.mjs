@@ -22,5 +22,6 @@ for (const m of messages) {
 }
 const info = report.info ?? {};
 console.log(`${file}: ${numErrors} errors, ${numWarnings} warnings, ${numInfos} infos, ${numHints} hints; ` +
-  `${info.animationCount ?? 0} animations, ${info.skinCount ?? 0} skins, ${info.totalVertexCount ?? 0} vertices, ${info.totalTriangleCount ?? 0} triangles`);
+  `${info.animationCount ?? 0} animations, ${info.hasSkins ? 'skinned' : 'no skins'} (up to ${info.maxInfluences ?? 0} influences), ` +
+  `${info.totalVertexCount ?? 0} vertices, ${info.totalTriangleCount ?? 0} triangles`);
 process.exit(numErrors > 0 ? 1 : 0);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "prehend/engine/body.h"
+#include "prehend/engine/body_mesh.h"
 #include "prehend/engine/collision_world.h"
 #include "prehend/engine/kinematics.h"
 #include "prehend/engine/scene.h"
@@ -45,6 +46,9 @@ struct DrawOptions {
   bool sensors = false;  ///< draw the sensor spheres, coloured by contact state
   CameraPreset camera = CameraPreset::Front;
   char hand = 'r';       ///< the hand the Hand and Follow cameras look at
+  /// The human's skinned mesh (make_body_mesh), posed every frame; without
+  /// it the body is drawn as capsules along its segments.
+  const SkinnedMesh* skin = nullptr;
 };
 
 struct DrawList {
@@ -52,9 +56,9 @@ struct DrawList {
   Camera camera;
 };
 
-/// The body as capsules along its segments (hands finer than the rest), the
-/// objects at `object_poses` (world; one per scene object), a floor; with
-/// the sensors of `world` when asked. `focus` is where the hand camera looks.
+/// The body (its skinned mesh posed as `state`, or capsules along its
+/// segments), the objects at `object_poses` (world; one per scene object), a
+/// floor; with the sensors of `world` when asked.
 DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& scene,
                          const std::vector<Eigen::Isometry3d>& object_poses, const DrawOptions& options,
                          const CollisionWorld* world = nullptr);
