@@ -19,6 +19,7 @@ void add_render_options(CLI::App& c, RenderOptions& o) {
   c.add_flag("--quiet", o.quiet, "Print nothing but errors");
   c.add_flag("--frames", o.frames, "Render PNG frames into DIR/frames (OSMesa)");
   c.add_flag("--video", o.video, "Render DIR/animation.mp4 (H.264 through ffmpeg)");
+  c.add_flag("--sensors", o.sensors, "Overlay the hands' sensors coloured by contact state, with the contact points and normals");
   c.add_option("--size", o.size, "Frame size WIDTHxHEIGHT")->default_str("960x540");
   c.add_option("--camera", o.camera, "front, side, hand (close-up of the grasping hand) or follow (the hand and the upper body); default: the plan's camera, else front")
       ->check(CLI::IsMember({"front", "side", "hand", "follow"}));
@@ -71,6 +72,8 @@ void render_run(const Scene& scene, const Body& body, const Recording& rec, cons
     state.q = f.q;
     state.world_from_body = f.world_from_body;
     forward_kinematics(body, state);
+    draw.sensors = o.sensors;
+    draw.contacts = f.contacts;
     const Image image = renderer.render(build_draw_list(body, state, scene, f.objects, draw));
     if (o.frames) {
       char name[32];

@@ -21,6 +21,7 @@ struct RenderOptions {
   std::string camera;  ///< empty: the plan's choice, else front
   double fps = 30.0;
   bool quiet = false;
+  bool sensors = false;  ///< overlay the sensors by contact state, and the contacts
 };
 
 /// --quiet, --frames, --video, --size, --camera, --fps.

@@ -1085,13 +1085,9 @@ HandBuild build_hand(Field& f, const Parts& P, char side, double cell) {
   for (int n = 2; n <= 5; ++n) {
     const Vector3d mcp = P.at(s + "_metacarpophalangeal_" + std::to_string(n));
     const double along = (mcp - wrist).dot(D), across = (mcp - wrist).dot(R);
-    // A metacarpal; its head takes part of its finger's MCP flexion (the
-    // knuckle's skin), ramping in over the last finger radius or so.
-    Sweep meta = sweep(wrist + 0.16 * along * D + 0.65 * across * R + lift, mcp - 0.55 * rf * D + lift, palmar,
-                       {{0, 0.14 * B, 0.165 * B}, {1, 0.135 * B, 0.125 * B}}, 0.10 * B, 0.9 * rf, carpal_bone);
-    meta.stations = {{meta.length - 0.6 * rf, carpal_bone},
-                     {meta.length + 1.5 * rf, P.bone(s + "_metacarpophalangeal_" + std::to_string(n))}};
-    palm.push_back({add(std::move(meta)), {0.09 * B}});
+    palm.push_back({add(sweep(wrist + 0.16 * along * D + 0.65 * across * R + lift, mcp - 0.55 * rf * D + lift, palmar,
+                              {{0, 0.14 * B, 0.165 * B}, {1, 0.135 * B, 0.125 * B}}, 0.10 * B, 0.9 * rf, carpal_bone)),
+                    {0.09 * B}});
   }
   {
     const Vector3d mcp5 = P.at(s + "_metacarpophalangeal_5");
@@ -1133,7 +1129,9 @@ HandBuild build_hand(Field& f, const Parts& P, char side, double cell) {
     const int finger = add(digit({mcp, pip, dip, tip}, {P.bone(mcp_name), P.bone(pip_name), P.bone(dip_name)},
                                  {1.0 * r, 0.88 * r, 0.90 * r, 0.80 * r, 0.81 * r, 0.75 * r, 0.72 * r}, 0.92, 1.0, palmar,
                                  0.6 * r));
-    hand.push_back({finger, {0.07 * B, mcp, 2.0 * r}});
+    // A branch of the palm, blended within two finger radii of its knuckle;
+    // the knuckle's skin takes the MCP's weight over a wider band.
+    hand.push_back({finger, {0.07 * B, mcp, 2.0 * r, 0.0, 0.0, 1.2 * r}});
   }
   HandBuild out;
   out.root = f.branches(std::move(hand));
@@ -1279,20 +1277,31 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
     mesh.surfaces.push_back(surface);
   };
   append("body", body_field, body_raw, body_cell);
-  // The wrist strips, counted with the body. Both cuts lie where both fields
-  // are the arm sweep alone, with the same weights, so a strip lies on the
-  // forearm's surface and moves with it.
-  std::vector<Vector3d> all = body_raw.positions;
+  // Each hand takes its wrist strip, made on a copy of the body's cut loop
+  // (so that every surface indexes only its own vertices); the copies are
+  // then given the body's normals and weights, and listed as welds. Both
+  // cuts lie where both fields are the arm sweep alone, so the strip lies on
+  // the forearm's surface and moves with it.
   for (int h = 0; h < 2; ++h) {
-    const unsigned offset = static_cast<unsigned>(all.size());
-    all.insert(all.end(), hand_raw[h].positions.begin(), hand_raw[h].positions.end());
-    std::vector<unsigned> hand = hand_loop[h];
-    for (unsigned& v : hand) v += offset;
-    zip(all, body_loop[h], hand, wrist[h], distal[h], mesh.triangles);
+    RawSurface& hand = hand_raw[h];
+    const unsigned copies = static_cast<unsigned>(hand.positions.size());
+    std::vector<unsigned> ring;
+    for (unsigned v : body_loop[h]) {
+      ring.push_back(static_cast<unsigned>(hand.positions.size()));
+      hand.positions.push_back(body_raw.positions[v]);
+    }
+    zip(hand.positions, ring, hand_loop[h], wrist[h], distal[h], hand.triangles);
+    append(h == 0 ? "r_hand" : "l_hand", hand_field[h], hand, hand_cell);
+    const unsigned first = mesh.surfaces.back().first_vertex;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const unsigned from = body_loop[h][i], to = first + copies + static_cast<unsigned>(i);
+      mesh.positions[to] = mesh.positions[from];
+      mesh.normals[to] = mesh.normals[from];
+      mesh.bone_ids[to] = mesh.bone_ids[from];
+      mesh.weights[to] = mesh.weights[from];
+      mesh.welds.push_back({from, to});
+    }
   }
-  mesh.surfaces[0].triangle_count = static_cast<unsigned>(mesh.triangles.size());
-  append("r_hand", hand_field[0], hand_raw[0], hand_cell);
-  append("l_hand", hand_field[1], hand_raw[1], hand_cell);
 
   for (const Eigen::Isometry3d& t : bone_transforms(body, mesh, parts.bind)) mesh.inverse_bind.push_back(t.inverse());
   return mesh;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "prehend/engine/error.h"
+#include "prehend/engine/hand_sensors.h"
 
 namespace prehend {
 namespace {
@@ -237,14 +238,27 @@ DrawList build_draw_list(const Body& body, const BodyState& state, const Scene& 
     else list.items.push_back({draw_mesh(std::get<std::shared_ptr<const TriangleMesh>>(obj.shape)), placed(object_poses[o]), color});
   }
 
-  // Sensors, coloured by their state.
-  if (options.sensors && world) {
-    for (SensorId s = 0; s < world->sensor_count(); ++s) {
-      const ContactState st = world->sensor_state(s);
-      const Eigen::Vector4f c = st == ContactState::Collide ? Eigen::Vector4f(0.9f, 0.1f, 0.1f, 1.0f)
-                                : st == ContactState::Contact ? Eigen::Vector4f(0.1f, 0.8f, 0.2f, 1.0f)
-                                                              : Eigen::Vector4f(0.6f, 0.6f, 0.65f, 1.0f);
-      list.items.push_back({unit_sphere_mesh(), sphere_at(world->sensor_position(s).cast<float>(), 0.7f * float(world->sensor(s).radius)), c});
+  // Sensors, coloured by their state, and the contacts' points and normals.
+  if (options.sensors) {
+    std::vector<SensorDef> defs = hand_sensor_layout(body, 'r');
+    for (const SensorDef& d : hand_sensor_layout(body, 'l')) defs.push_back(d);
+    std::vector<ContactState> states(defs.size(), ContactState::NotCollide);
+    std::vector<SensorContact> contacts(options.contacts.begin(), options.contacts.end());
+    if (world) contacts.assign(world->contacts().begin(), world->contacts().end());
+    for (const SensorContact& c : contacts)
+      if (c.sensor >= 0 && std::size_t(c.sensor) < states.size()) states[c.sensor] = std::max(states[c.sensor], c.state);
+    for (std::size_t s = 0; s < defs.size(); ++s) {
+      const Vector3f centre = (state.world_from_joint[defs[s].joint] * defs[s].joint_point).cast<float>();
+      const Eigen::Vector4f c = states[s] == ContactState::Collide ? Eigen::Vector4f(0.9f, 0.1f, 0.1f, 1.0f)
+                                : states[s] == ContactState::Contact ? Eigen::Vector4f(0.1f, 0.8f, 0.2f, 1.0f)
+                                                                     : Eigen::Vector4f(0.6f, 0.6f, 0.65f, 1.0f);
+      list.items.push_back({unit_sphere_mesh(), sphere_at(centre, 0.7f * float(defs[s].radius)), c, false, true});
+    }
+    const Eigen::Vector4f mark(0.1f, 0.1f, 0.45f, 1.0f);
+    for (const SensorContact& c : contacts) {
+      const Vector3f p = c.point.cast<float>(), n = c.normal.cast<float>();
+      list.items.push_back({unit_sphere_mesh(), sphere_at(p, 0.0015f), mark, false, true});
+      list.items.push_back({unit_cylinder_mesh(), cylinder_between(p, p - 0.012f * n, 0.0005f), mark, false, true});  // out of the object
     }
   }
 

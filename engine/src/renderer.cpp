@@ -209,7 +209,11 @@ Image Renderer::render(const DrawList& list) {
   glUniform3fv(glGetUniformLocation(r.program, "eye"), 1, list.camera.eye.data());
   const GLint model = glGetUniformLocation(r.program, "model"), color = glGetUniformLocation(r.program, "color");
   std::size_t slot = 0;
+  // The scene, then the overlays over it (their own depth among themselves).
+  for (int pass = 0; pass < 2; ++pass) {
+  if (pass == 1) glClear(GL_DEPTH_BUFFER_BIT);
   for (const DrawItem& item : list.items) {
+    if (item.overlay != (pass == 1)) continue;
     const Impl::Gpu& g = item.dynamic ? r.stream(slot++, *item.mesh) : r.upload(item.mesh);
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -221,6 +225,7 @@ Image Renderer::render(const DrawList& list) {
     glUniformMatrix4fv(model, 1, GL_FALSE, item.world_from_mesh.data());
     glUniform4fv(color, 1, item.color.data());
     glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+  }
   }
   if (r.samples > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r.fbo);

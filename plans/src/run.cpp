@@ -191,6 +191,7 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
     f.q = state.q;
     f.world_from_body = state.world_from_body;
     for (int o = 0; o < world.object_count(); ++o) f.objects.push_back(world.object_pose(o));
+    f.contacts.assign(world.contacts().begin(), world.contacts().end());
     for (const SensorContact& c : world.contacts())
       if (c.depth > f.max_depth) {
         f.max_depth = c.depth;

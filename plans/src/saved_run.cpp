@@ -54,9 +54,15 @@ void save_run(const std::string& dir, const Plan& plan, const Body& body, const 
     for (DofId d = 0; d < body.dof_count(); ++d) append(out, f.q[d]);
     for (const Eigen::Isometry3d& o : f.objects) append_pose(out, o);
     append(out, f.max_depth);
-    char ids[48];
-    std::snprintf(ids, sizeof ids, " %d %d\n", f.deepest_sensor, f.deepest_object);
+    char ids[64];
+    std::snprintf(ids, sizeof ids, " %d %d %zu", f.deepest_sensor, f.deepest_object, f.contacts.size());
     out += ids;
+    for (const SensorContact& c : f.contacts) {
+      std::snprintf(ids, sizeof ids, " %d %d %d", c.sensor, c.object, static_cast<int>(c.state));
+      out += ids;
+      for (double v : {c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.depth}) append(out, v);
+    }
+    out += '\n';
   }
   write_file_atomically((std::filesystem::path(dir) / "run.prehend").string(), out);
 }
@@ -124,7 +130,18 @@ SavedRun load_run(const std::string& dir) {
     frame.q.resize(dofs);
     for (int d = 0; d < dofs; ++d) f >> frame.q[d];
     for (std::size_t o = 0; o < objects; ++o) frame.objects.push_back(read_pose(f));
-    f >> frame.max_depth >> frame.deepest_sensor >> frame.deepest_object;
+    std::size_t contacts = 0;
+    f >> frame.max_depth >> frame.deepest_sensor >> frame.deepest_object >> contacts;
+    if (f.fail() || contacts > 1000) throw fail("damaged frame " + std::to_string(i));
+    for (std::size_t c = 0; c < contacts; ++c) {
+      SensorContact k{};
+      int state = 0;
+      f >> k.sensor >> k.object >> state >> k.point.x() >> k.point.y() >> k.point.z() >> k.normal.x() >> k.normal.y() >>
+          k.normal.z() >> k.depth;
+      if (state < 1 || state > 2) throw fail("damaged frame " + std::to_string(i) + ": contact state " + std::to_string(state));
+      k.state = static_cast<ContactState>(state);
+      frame.contacts.push_back(k);
+    }
     if (f.fail()) throw fail("damaged frame " + std::to_string(i));
     rec.frames.push_back(std::move(frame));
   }

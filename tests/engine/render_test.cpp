@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "prehend/engine/anthropometry.h"
+#include "prehend/engine/error.h"
 
 namespace prehend {
 namespace {
@@ -34,6 +35,42 @@ TEST(DrawList, BodyObjectsFloorAndCamera) {
   EXPECT_NEAR(last.world_from_mesh(0, 0), 0.05f, 1e-6);
   // The front camera looks at the body from in front of it (+Z).
   EXPECT_GT(list.camera.eye.z(), list.camera.target.z());
+}
+
+TEST(DrawList, SkinnedBodySensorOverlayAndHandCamera) {
+  const Body body = make_body();
+  BodyState state(body);
+  forward_kinematics(body, state);
+  const SkinnedMesh skin = make_body_mesh(body);
+  Scene scene;
+  DrawOptions o;
+  o.skin = &skin;
+  o.sensors = true;
+  o.camera = CameraPreset::Hand;
+  o.hand = 'l';
+  // The right index tip (sensor 7) touches, the left palm (21 + 20) is too deep.
+  const std::vector<SensorContact> contacts{
+      {7, 0, ContactState::Contact, Eigen::Vector3d(0.1, 1.0, 0.3), Eigen::Vector3d(0, -1, 0), 0.001},
+      {41, 0, ContactState::Collide, Eigen::Vector3d(-0.1, 1.0, 0.3), Eigen::Vector3d(0, -1, 0), 0.003}};
+  o.contacts = contacts;
+  const DrawList list = build_draw_list(body, state, scene, {}, o);
+  // The floor, the skin's three surfaces (posed this frame), 42 sensors, two marks per contact.
+  ASSERT_EQ(list.items.size(), 1u + 3u + 42u + 4u);
+  for (int k = 1; k <= 3; ++k) EXPECT_TRUE(list.items[k].dynamic);
+  std::size_t vertices = 0;
+  for (int k = 1; k <= 3; ++k) vertices += list.items[k].mesh->positions.size();
+  EXPECT_EQ(vertices, skin.positions.size());
+  const DrawItem& index_tip = list.items[4 + 7];
+  const DrawItem& left_palm = list.items[4 + 41];
+  EXPECT_TRUE(index_tip.overlay);
+  EXPECT_GT(index_tip.color.y(), 0.7f);  // green: CONTACT
+  EXPECT_GT(left_palm.color.x(), 0.8f);  // red: COLLIDE
+  EXPECT_LT(list.items[4 + 8].color.y(), 0.7f);  // grey: free
+  // The hand camera looks at the left wrist.
+  const Eigen::Vector3f wrist = state.world_from_joint[body.joint("l_radiocarpal")].translation().cast<float>();
+  EXPECT_LT((list.camera.target - wrist).norm(), 1e-5f);
+  EXPECT_THROW(parse_camera("drone"), InputError);
+  EXPECT_EQ(parse_camera("follow"), CameraPreset::Follow);
 }
 
 TEST(Renderer, DrawsARedSphereInFrontOfTheCamera) {

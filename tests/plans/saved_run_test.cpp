@@ -55,7 +55,16 @@ TEST(SavedRun, ComesBackExactly) {
     ASSERT_EQ(a.objects.size(), b.objects.size());
     EXPECT_TRUE(a.objects[1].isApprox(b.objects[1], 1e-15));
     EXPECT_EQ(a.max_depth, b.max_depth);
+    ASSERT_EQ(a.contacts.size(), b.contacts.size()) << "frame " << i;
+    for (std::size_t c = 0; c < a.contacts.size(); ++c) {
+      EXPECT_EQ(a.contacts[c].sensor, b.contacts[c].sensor);
+      EXPECT_EQ(a.contacts[c].state, b.contacts[c].state);
+      EXPECT_EQ(a.contacts[c].point, b.contacts[c].point);
+      EXPECT_EQ(a.contacts[c].depth, b.contacts[c].depth);
+    }
   }
+  // The grasp's contacts are in the frames that follow it.
+  EXPECT_GE(back.recording.frames.back().contacts.size(), 5u);
 }
 
 TEST(SavedRun, RefusesWhatItCannotRead) {

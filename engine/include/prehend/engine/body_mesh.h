@@ -24,9 +24,12 @@
 // The body is polygonised on one grid (body_cell) and each hand on a finer
 // one (hand_cell). Each forearm is cut a little before the wrist, the hand's
 // piece of forearm (its cuff) a few millimetres further on, where both
-// fields are the same arm sweep; a strip of triangles joins the two cut
-// loops. The result is ONE closed surface (Euler characteristic 2): no
-// overlap, no seam, no shared-vertex duplication at the wrists.
+// fields are the same arm sweep, and a strip of triangles joins the two cut
+// loops; the strip belongs to the hand's surface, on its own copies of the
+// body's loop vertices (same position, normal and weights; listed in
+// `welds`), so that each surface indexes only its own vertices. Welding
+// those pairs gives ONE closed 2-manifold (Euler characteristic 2): no
+// overlap and no visible seam at the wrists, in any pose.
 //
 // Skinning weights: every sweep belongs to a bone, or ramps through several
 // along its axis (torso: pelvis, lumbar, thoracic; arm: shoulder, elbow,
@@ -75,8 +78,8 @@ struct SkinBone {
 };
 
 /// The part of the mesh made on one grid: a contiguous range of vertices and
-/// of triangles. The body's triangles include the two wrist strips, which
-/// also index the hands' vertices; the three together are one closed surface.
+/// of triangles; its triangles index only its own vertices. A hand's surface
+/// ends with its wrist strip and the copies of the body's wrist loop.
 struct SkinSurface {
   std::string name;  ///< "body", "r_hand", "l_hand"
   unsigned first_vertex = 0, vertex_count = 0;
@@ -97,6 +100,10 @@ struct SkinnedMesh {
   std::vector<Eigen::Isometry3d> inverse_bind;
   /// "body", "r_hand", "l_hand", in that order.
   std::vector<SkinSurface> surfaces;
+  /// (body vertex, hand vertex) pairs at the wrists: the same point, normal
+  /// and weights. The body's surface is open at the two wrist loops and each
+  /// hand's at its copy of one; identifying each pair closes the mesh.
+  std::vector<std::array<unsigned, 2>> welds;
 };
 
 struct BodyMeshOptions {

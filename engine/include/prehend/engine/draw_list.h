@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "prehend/engine/body.h"
@@ -28,6 +29,7 @@ struct DrawItem {
   Eigen::Matrix4f world_from_mesh = Eigen::Matrix4f::Identity();  ///< may scale
   Eigen::Vector4f color{0.8f, 0.8f, 0.8f, 1.0f};                 ///< RGBA, linear 0..1
   bool dynamic = false;  ///< a mesh made for this frame only (the posed skin): streamed, not kept
+  bool overlay = false;  ///< drawn last, over everything (the sensors inside the skinned fingers)
 };
 
 struct Camera {
@@ -43,7 +45,11 @@ enum class CameraPreset { Front, Side, Hand, Follow };
 CameraPreset parse_camera(std::string_view name);
 
 struct DrawOptions {
-  bool sensors = false;  ///< draw the sensor spheres, coloured by contact state
+  /// Overlay the hands' sensor spheres coloured by contact state (grey: free,
+  /// green: CONTACT, red: COLLIDE), with each contact's point and normal;
+  /// states from `world` when given, else from `contacts` (a recorded frame's).
+  bool sensors = false;
+  std::span<const SensorContact> contacts;
   CameraPreset camera = CameraPreset::Front;
   char hand = 'r';       ///< the hand the Hand and Follow cameras look at
   /// The human's skinned mesh (make_body_mesh), posed every frame; without

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "prehend/engine/body.h"
+#include "prehend/engine/collision_world.h"
 #include "prehend/engine/joint_naming.h"
 
 namespace prehend {
@@ -22,6 +23,9 @@ struct RecordedFrame {
   double max_depth = 0.0;                            ///< deepest sensor penetration this frame (m)
   int deepest_sensor = -1;                           ///< who, when max_depth > 0
   int deepest_object = -1;
+  /// The sensors touching something this frame (sensor ids: the right
+  /// hand's 21 in hand_sensors.h order, then the left hand's).
+  std::vector<SensorContact> contacts;
 };
 
 struct Recording {
