@@ -23,6 +23,9 @@ void add_render_options(CLI::App& c, RenderOptions& o) {
   c.add_option("--size", o.size, "Frame size WIDTHxHEIGHT")->default_str("960x540");
   c.add_option("--camera", o.camera, "front, side, hand (close-up of the grasping hand) or follow (the hand and the upper body); default: the plan's camera, else front")
       ->check(CLI::IsMember({"front", "side", "hand", "follow"}));
+  c.add_option("--msaa", o.msaa, "Anti-aliasing samples: 4 (default) or 0 (none, about twice as fast)")
+      ->check(CLI::IsMember({0, 4}))
+      ->default_str("4");
   c.add_option("--fps", o.fps, "Frames per second of simulation time")->check(CLI::Range(1.0, 240.0))->default_str("30");
 }
 
@@ -58,7 +61,7 @@ void render_run(const Scene& scene, const Body& body, const Recording& rec, cons
   draw.skin = &skin;
   const std::filesystem::path frames = dir / "frames";
   if (o.frames) std::filesystem::create_directories(frames);
-  Renderer renderer(width, height);
+  Renderer renderer(width, height, o.msaa);
   std::unique_ptr<VideoWriter> video;
   if (o.video) video = std::make_unique<VideoWriter>((dir / "animation.mp4").string(), width, height, o.fps);
   BodyState state(body);

@@ -22,6 +22,7 @@ struct RenderOptions {
   double fps = 30.0;
   bool quiet = false;
   bool sensors = false;  ///< overlay the sensors by contact state, and the contacts
+  int msaa = 4;          ///< multisample anti-aliasing samples (0: none, about twice as fast)
 };
 
 /// --quiet, --frames, --video, --size, --camera, --fps.

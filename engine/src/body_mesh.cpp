@@ -1242,25 +1242,43 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
   }
   compact(body_raw, {&body_loop[0], &body_loop[1]});
 
+  // Vertex order [r_hand | body, its right wrist loop first and its left
+  // one last | l_hand], so that each hand's range can take in the body's loop
+  // its wrist strip uses: every surface indexes only its own (contiguous)
+  // range, and no vertex is duplicated.
+  const unsigned n_right = static_cast<unsigned>(hand_raw[0].positions.size());
+  const unsigned n_body = static_cast<unsigned>(body_raw.positions.size());
+  const unsigned right_loop = static_cast<unsigned>(body_loop[0].size()), left_loop = static_cast<unsigned>(body_loop[1].size());
+  std::vector<unsigned> body_order;
+  {
+    std::vector<char> on_loop(n_body, 0);
+    for (int h = 0; h < 2; ++h)
+      for (unsigned v : body_loop[h]) on_loop[v] = 1;
+    body_order = body_loop[0];
+    for (unsigned v = 0; v < n_body; ++v)
+      if (!on_loop[v]) body_order.push_back(v);
+    body_order.insert(body_order.end(), body_loop[1].begin(), body_loop[1].end());
+  }
+  std::vector<unsigned> body_index(n_body);  // old body vertex -> global vertex
+  for (unsigned i = 0; i < n_body; ++i) body_index[body_order[i]] = n_right + i;
+  const unsigned left_first = n_right + n_body;
+
   SkinnedMesh mesh;
   mesh.bones = make_bones(body);
-  auto append = [&](const std::string& name, const Field& field, const RawSurface& raw, double cell) {
-    SkinSurface surface;
-    surface.name = name;
-    surface.first_vertex = static_cast<unsigned>(mesh.positions.size());
-    surface.vertex_count = static_cast<unsigned>(raw.positions.size());
-    surface.first_triangle = static_cast<unsigned>(mesh.triangles.size());
-    surface.triangle_count = static_cast<unsigned>(raw.triangles.size());
+  std::vector<Vector3d> all;  // every vertex, in order
+  auto add_vertices = [&](const Field& field, const std::vector<Vector3d>& positions, const std::vector<unsigned>& order,
+                          const std::vector<std::array<unsigned, 3>>& triangles, double cell) {
     // Area-weighted face normals stand in where the gradient vanishes.
-    std::vector<Vector3d> face_normal(raw.positions.size(), Vector3d::Zero());
-    for (const auto& t : raw.triangles) {
-      const Vector3d n = (raw.positions[t[1]] - raw.positions[t[0]]).cross(raw.positions[t[2]] - raw.positions[t[0]]);
+    std::vector<Vector3d> face_normal(positions.size(), Vector3d::Zero());
+    for (const auto& t : triangles) {
+      const Vector3d n = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
       for (unsigned v : t) face_normal[v] += n;
     }
-    for (std::size_t v = 0; v < raw.positions.size(); ++v) {
-      const Vector3d& p = raw.positions[v];
+    for (unsigned v : order) {
+      const Vector3d& p = positions[v];
       Vector3d n = field.gradient(p, 0.05 * cell);
       if (n.norm() < 0.1) n = face_normal[v];
+      all.push_back(p);
       mesh.positions.push_back(p.cast<float>());
       mesh.normals.push_back(n.normalized().cast<float>());
       std::array<int, 4> ids;
@@ -1272,35 +1290,35 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
       mesh.bone_ids.push_back(ids);
       mesh.weights.push_back(weights);
     }
-    for (const auto& t : raw.triangles)
-      mesh.triangles.push_back({t[0] + surface.first_vertex, t[1] + surface.first_vertex, t[2] + surface.first_vertex});
-    mesh.surfaces.push_back(surface);
   };
-  append("body", body_field, body_raw, body_cell);
-  // Each hand takes its wrist strip, made on a copy of the body's cut loop
-  // (so that every surface indexes only its own vertices); the copies are
-  // then given the body's normals and weights, and listed as welds. Both
-  // cuts lie where both fields are the arm sweep alone, so the strip lies on
-  // the forearm's surface and moves with it.
+  auto identity = [](std::size_t n) {
+    std::vector<unsigned> order(n);
+    for (unsigned i = 0; i < n; ++i) order[i] = i;
+    return order;
+  };
+  add_vertices(hand_field[0], hand_raw[0].positions, identity(n_right), hand_raw[0].triangles, hand_cell);
+  add_vertices(body_field, body_raw.positions, body_order, body_raw.triangles, body_cell);
+  add_vertices(hand_field[1], hand_raw[1].positions, identity(hand_raw[1].positions.size()), hand_raw[1].triangles,
+               hand_cell);
+
+  mesh.surfaces = {{"body", n_right, n_body, 0, 0},
+                   {"r_hand", 0, n_right + right_loop, 0, 0},
+                   {"l_hand", left_first - left_loop, left_loop + static_cast<unsigned>(hand_raw[1].positions.size()), 0, 0}};
+  for (const auto& t : body_raw.triangles) mesh.triangles.push_back({body_index[t[0]], body_index[t[1]], body_index[t[2]]});
+  mesh.surfaces[0].triangle_count = static_cast<unsigned>(mesh.triangles.size());
+  // Each hand, then its wrist strip. Both cuts lie where both fields are the
+  // arm sweep alone (same shape, same weights), so the strip lies on the
+  // forearm's surface and moves with it.
   for (int h = 0; h < 2; ++h) {
-    RawSurface& hand = hand_raw[h];
-    const unsigned copies = static_cast<unsigned>(hand.positions.size());
-    std::vector<unsigned> ring;
-    for (unsigned v : body_loop[h]) {
-      ring.push_back(static_cast<unsigned>(hand.positions.size()));
-      hand.positions.push_back(body_raw.positions[v]);
-    }
-    zip(hand.positions, ring, hand_loop[h], wrist[h], distal[h], hand.triangles);
-    append(h == 0 ? "r_hand" : "l_hand", hand_field[h], hand, hand_cell);
-    const unsigned first = mesh.surfaces.back().first_vertex;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const unsigned from = body_loop[h][i], to = first + copies + static_cast<unsigned>(i);
-      mesh.positions[to] = mesh.positions[from];
-      mesh.normals[to] = mesh.normals[from];
-      mesh.bone_ids[to] = mesh.bone_ids[from];
-      mesh.weights[to] = mesh.weights[from];
-      mesh.welds.push_back({from, to});
-    }
+    const unsigned offset = h == 0 ? 0 : left_first;
+    SkinSurface& surface = mesh.surfaces[1 + h];
+    surface.first_triangle = static_cast<unsigned>(mesh.triangles.size());
+    for (const auto& t : hand_raw[h].triangles) mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    std::vector<unsigned> ring, cuff = hand_loop[h];
+    for (unsigned v : body_loop[h]) ring.push_back(body_index[v]);
+    for (unsigned& v : cuff) v += offset;
+    zip(all, ring, cuff, wrist[h], distal[h], mesh.triangles);
+    surface.triangle_count = static_cast<unsigned>(mesh.triangles.size()) - surface.first_triangle;
   }
 
   for (const Eigen::Isometry3d& t : bone_transforms(body, mesh, parts.bind)) mesh.inverse_bind.push_back(t.inverse());

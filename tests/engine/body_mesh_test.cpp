@@ -56,26 +56,12 @@ Vector3d at(const Body& body, const BodyState& state, const std::string& joint) 
 
 std::uint64_t edge_key(unsigned a, unsigned b) { return std::uint64_t(a) << 32 | b; }
 
-// The mesh's triangles with each wrist copy welded to its body vertex.
-std::vector<std::array<unsigned, 3>> welded(const SkinnedMesh& m) {
-  std::vector<unsigned> to(m.positions.size());
-  for (unsigned v = 0; v < to.size(); ++v) to[v] = v;
-  for (const auto& [body, hand] : m.welds) to[hand] = body;
-  std::vector<std::array<unsigned, 3>> out = m.triangles;
-  for (auto& t : out)
-    for (unsigned& v : t) v = to[v];
-  return out;
-}
-
 // Every directed edge once and its reverse once (closed, consistently
-// oriented, no edge shared by more than two triangles); every vertex but the
-// welded copies used, its triangles one fan (no pinched vertex). Returns ""
-// or the first problem.
+// oriented, no edge shared by more than two triangles); every vertex used,
+// its triangles one fan (no pinched vertex). Returns "" or the first problem.
 std::string manifold_problem(const SkinnedMesh& m) {
-  const std::vector<std::array<unsigned, 3>> triangles = welded(m);
+  const std::vector<std::array<unsigned, 3>>& triangles = m.triangles;
   const std::size_t nv = m.positions.size();
-  std::vector<char> copy(nv, 0);
-  for (const auto& w : m.welds) copy[w[1]] = 1;
   std::unordered_map<std::uint64_t, int> directed;
   std::vector<std::vector<std::pair<unsigned, unsigned>>> fan(nv);  // (next, next-next) around each vertex
   for (const auto& t : triangles) {
@@ -93,7 +79,6 @@ std::string manifold_problem(const SkinnedMesh& m) {
     if (reverse == directed.end() || reverse->second != 1) return "an edge without its opposite (a hole)";
   }
   for (std::size_t v = 0; v < nv; ++v) {
-    if (copy[v]) continue;
     if (fan[v].empty()) return "an unused vertex";
     std::unordered_map<unsigned, unsigned> next;
     for (const auto& [a, b] : fan[v]) next[a] = b;
@@ -109,7 +94,7 @@ std::string manifold_problem(const SkinnedMesh& m) {
 }
 
 long euler_characteristic(const SkinnedMesh& m) {
-  return long(m.positions.size() - m.welds.size()) - long(3 * m.triangles.size() / 2) + long(m.triangles.size());
+  return long(m.positions.size()) - long(3 * m.triangles.size() / 2) + long(m.triangles.size());
 }
 
 double signed_volume(const std::vector<Vector3f>& p, const SkinnedMesh& m) {
@@ -208,50 +193,42 @@ double section_area(const std::vector<Vector3f>& p, const SkinnedMesh& m, const 
   return area;
 }
 
-TEST(BodyMesh, IsOneClosedConsistentlyOrientedTwoManifoldOnceWelded) {
+TEST(BodyMesh, IsOneClosedConsistentlyOrientedTwoManifold) {
   const SkinnedMesh& m = built().mesh;
   EXPECT_EQ(manifold_problem(m), "");
-  // One sphere once welded: the hands joined to the forearms at the wrists,
-  // no handle (no arm grown onto the hip, no fingers grown together).
+  // One sphere: the hands joined to the forearms at the wrists, no handle
+  // (no arm grown onto the hip, no fingers grown together).
   EXPECT_EQ(euler_characteristic(m), 2);
+  EXPECT_EQ(m.normals.size(), m.positions.size());
+}
+
+TEST(BodyMesh, EachSurfaceIsSelfContained) {
+  const SkinnedMesh& m = built().mesh;
   ASSERT_EQ(m.surfaces.size(), 3u);
   EXPECT_EQ(m.surfaces[0].name, "body");
   EXPECT_EQ(m.surfaces[1].name, "r_hand");
   EXPECT_EQ(m.surfaces[2].name, "l_hand");
-  unsigned vertices = 0, triangles = 0;
+  // Triangles: body, right hand, left hand, one after the other.
+  unsigned triangles = 0;
   for (const SkinSurface& s : m.surfaces) {
-    EXPECT_EQ(s.first_vertex, vertices);
     EXPECT_EQ(s.first_triangle, triangles);
-    vertices += s.vertex_count;
     triangles += s.triangle_count;
   }
-  EXPECT_EQ(vertices, m.positions.size());
   EXPECT_EQ(triangles, m.triangles.size());
-  EXPECT_EQ(m.normals.size(), m.positions.size());
-}
-
-TEST(BodyMesh, EachSurfaceIsSelfContainedAndTheWristWeldsMatch) {
-  const SkinnedMesh& m = built().mesh;
-  // A surface's triangles index only its own vertices (drawn on its own).
+  // A surface's triangles index only its own range (it can be drawn alone).
   for (const SkinSurface& s : m.surfaces)
     for (unsigned t = s.first_triangle; t < s.first_triangle + s.triangle_count; ++t)
       for (unsigned v : m.triangles[t]) ASSERT_TRUE(v >= s.first_vertex && v < s.first_vertex + s.vertex_count) << s.name;
-  // Each weld: a body vertex and its copy at the end of a hand's range,
-  // bit for bit the same point, normal and weights (they stay together in
-  // every pose); a loop of them round each wrist.
-  ASSERT_GT(m.welds.size(), 20u);
-  std::size_t right = 0;
-  for (const auto& [body, hand] : m.welds) {
-    ASSERT_LT(body, m.surfaces[0].vertex_count);
-    ASSERT_GE(hand, m.surfaces[1].first_vertex);
-    right += hand < m.surfaces[2].first_vertex;
-    EXPECT_EQ(m.positions[body], m.positions[hand]);
-    EXPECT_EQ(m.normals[body], m.normals[hand]);
-    EXPECT_EQ(m.bone_ids[body], m.bone_ids[hand]);
-    EXPECT_EQ(m.weights[body], m.weights[hand]);
-  }
-  EXPECT_GT(right, 10u);
-  EXPECT_LT(right, m.welds.size() - 10);
+  // Vertices: [r_hand | body | l_hand], each hand's range overlapping the
+  // body's by its wrist loop (a few dozen vertices) and nothing more.
+  const SkinSurface &body = m.surfaces[0], &right = m.surfaces[1], &left = m.surfaces[2];
+  EXPECT_EQ(right.first_vertex, 0u);
+  const unsigned right_overlap = right.vertex_count - body.first_vertex;
+  const unsigned left_overlap = body.first_vertex + body.vertex_count - left.first_vertex;
+  EXPECT_GT(right_overlap, 10u);
+  EXPECT_LT(right_overlap, 100u);
+  EXPECT_EQ(left_overlap, right_overlap);  // mirror images
+  EXPECT_EQ(left.first_vertex + left.vertex_count, m.positions.size());
 }
 
 TEST(BodyMesh, NormalsPointOutwards) {

@@ -24,12 +24,10 @@
 // The body is polygonised on one grid (body_cell) and each hand on a finer
 // one (hand_cell). Each forearm is cut a little before the wrist, the hand's
 // piece of forearm (its cuff) a few millimetres further on, where both
-// fields are the same arm sweep, and a strip of triangles joins the two cut
-// loops; the strip belongs to the hand's surface, on its own copies of the
-// body's loop vertices (same position, normal and weights; listed in
-// `welds`), so that each surface indexes only its own vertices. Welding
-// those pairs gives ONE closed 2-manifold (Euler characteristic 2): no
-// overlap and no visible seam at the wrists, in any pose.
+// fields are the same arm sweep, and a strip of triangles (counted with the
+// hand) joins the two cut loops. The result is ONE closed 2-manifold (Euler
+// characteristic 2): no overlap, no duplicated vertex and no visible seam at
+// the wrists, in any pose.
 //
 // Skinning weights: every sweep belongs to a bone, or ramps through several
 // along its axis (torso: pelvis, lumbar, thoracic; arm: shoulder, elbow,
@@ -78,8 +76,11 @@ struct SkinBone {
 };
 
 /// The part of the mesh made on one grid: a contiguous range of vertices and
-/// of triangles; its triangles index only its own vertices. A hand's surface
-/// ends with its wrist strip and the copies of the body's wrist loop.
+/// of triangles; its triangles index only its own range, so it can be drawn
+/// on its own. Vertices are ordered [r_hand | body | l_hand]; a hand's
+/// triangles end with its wrist strip, whose body-side loop is the first
+/// (right) or last (left) vertices of the body, so the hands' vertex ranges
+/// overlap the body's by those loops.
 struct SkinSurface {
   std::string name;  ///< "body", "r_hand", "l_hand"
   unsigned first_vertex = 0, vertex_count = 0;
@@ -98,12 +99,8 @@ struct SkinnedMesh {
   /// Inverse of every bone's world transform at the bind pose (glTF's
   /// inverseBindMatrices): skinning matrix of bone b = bone_transforms(...)[b] * inverse_bind[b].
   std::vector<Eigen::Isometry3d> inverse_bind;
-  /// "body", "r_hand", "l_hand", in that order.
+  /// "body", "r_hand", "l_hand", in that order (their triangles in that order too).
   std::vector<SkinSurface> surfaces;
-  /// (body vertex, hand vertex) pairs at the wrists: the same point, normal
-  /// and weights. The body's surface is open at the two wrist loops and each
-  /// hand's at its copy of one; identifying each pair closes the mesh.
-  std::vector<std::array<unsigned, 2>> welds;
 };
 
 struct BodyMeshOptions {
