@@ -7,6 +7,7 @@ add_executable(prehend
   ik_command.cpp
   scene_command.cpp
   export_command.cpp
+  sweep_command.cpp
   outputs.cpp
   plan_command.cpp
   evaluate_command.cpp

@@ -20,5 +20,7 @@ Action add_evaluate_command(CLI::App& app);
 /// render and export: from a saved run.
 Action add_render_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
+/// sweep: hand sizes x products.
+Action add_sweep_command(CLI::App& app);
 
 }  // namespace prehend::cli

@@ -9,6 +9,7 @@ add_library(prehend_plans
   src/run.cpp
   src/report.cpp
   src/saved_run.cpp
+  src/sweep.cpp
 )
 add_library(prehend::plans ALIAS prehend_plans)
 target_include_directories(prehend_plans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -94,16 +94,22 @@ Influences mix(const Influences& a, double t, const Influences& b) {
 // ---------------------------------------------------------------------------
 // The shapes.
 
-// The hand's piece of forearm (the cuff) is closed off a little before the
-// cut where it is joined to the body's forearm, so that the hand's grid holds
-// a closed surface: it shrinks away before sigma = -start (sigma: distance
-// past the wrist along the forearm).
+// The hand's piece of forearm (the cuff) is closed off inside the body's
+// forearm so that the hand's grid holds a closed surface: it shrinks away
+// before sigma = -start (sigma: distance past the wrist along the forearm).
+// Where it runs under the body's forearm it is also set `inset` inside it
+// (deeper than the body grid's facets sag), back on it by sigma = fade_to.
 struct Closure {
   bool on = false;
   Vector3d origin = Vector3d::Zero(), dir = Vector3d::Zero();  // the wrist centre, distal
   double start = 0.0, ramp = 0.0;
+  double inset = 0.0, fade_from = 0.0, fade_to = 0.0;
 
-  double offset(const Vector3d& p) const { return on ? soft_ramp(-(p - origin).dot(dir) - start, ramp) : 0.0; }
+  double offset(const Vector3d& p) const {
+    if (!on) return 0.0;
+    const double sigma = (p - origin).dot(dir);
+    return soft_ramp(-sigma - start, ramp) + (inset > 0.0 ? inset * (1.0 - smoothstep(fade_from, fade_to, sigma)) : 0.0);
+  }
 };
 
 struct Station {
@@ -829,6 +835,15 @@ void compact(RawSurface& mesh, std::vector<std::vector<unsigned>*> loops) {
   mesh.positions = std::move(positions);
 }
 
+// Closes a cut with a fan round a new vertex at `centre` (on the plane);
+// returns that vertex.
+unsigned cap(RawSurface& mesh, const std::vector<unsigned>& loop, const Vector3d& centre) {
+  const unsigned c = static_cast<unsigned>(mesh.positions.size());
+  mesh.positions.push_back(centre);
+  for (std::size_t i = 0; i < loop.size(); ++i) mesh.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], c});
+  return c;
+}
+
 // Joins two boundary loops round the same tube (`a` cut from one side, `b`
 // from the other) with a strip of triangles that advances round the axis by
 // angle, taking the next vertex of whichever loop comes first. Every loop
@@ -903,11 +918,13 @@ struct Parts {
   // wrist reaches the thigh of a small body.
   double wrist_rx() const { return std::min(0.21 * hand_breadth(), 0.016 * stature()); }
   double wrist_rz() const { return std::min(0.31 * hand_breadth(), 0.024 * stature()); }
-  // Where the body's forearm is cut and the hand's cuff is cut (sigma, m
-  // past the wrist; both before it, where both fields are the arm sweep
-  // alone), to be joined by a strip of triangles.
-  double body_cut() const { return -1.0 * wrist_rx(); }
+  // Where the body's forearm is cut (sigma, m past the wrist; before it,
+  // where the body's field is the arm sweep alone): capped, over the hand's
+  // inset cuff; or, joining the wrists, a little further back, with the
+  // hand's cuff cut at hand_cut and a strip between them.
+  double body_cut(bool join) const { return (join ? -1.0 : -0.5) * wrist_rx(); }
   double hand_cut() const { return -0.7 * wrist_rx(); }
+  double cuff_inset() const { return 0.1 * wrist_rx(); }
 
   // Shoulder to a little past the wrist, in one sweep (the arm hangs
   // straight at the bind pose), so the elbow has no ring; its weights go from
@@ -1047,7 +1064,7 @@ struct HandBuild {
   Box grid_box;  // the hand without the forearm beyond the cuff
 };
 
-HandBuild build_hand(Field& f, const Parts& P, char side, double cell) {
+HandBuild build_hand(Field& f, const Parts& P, char side, double cell, bool join) {
   const std::string s(1, side);
   const double sx = side == 'r' ? -1.0 : 1.0;
   const double L = P.hand_length(), B = P.hand_breadth();
@@ -1063,7 +1080,12 @@ HandBuild build_hand(Field& f, const Parts& P, char side, double cell) {
   };
 
   Sweep cuff_sweep = P.arm(side);
-  cuff_sweep.closure = {true, wrist, (wrist - P.at(s + "_elbow")).normalized(), 3.0 * cell - P.hand_cut(), 0.6 * P.wrist_rx()};
+  const double rx = P.wrist_rx();
+  if (join)  // cut at hand_cut; closed a few cells further back
+    cuff_sweep.closure = {true, wrist, (wrist - P.at(s + "_elbow")).normalized(), 3.0 * cell - P.hand_cut(), 0.6 * rx};
+  else  // under the body's capped forearm, closed a finger radius further back
+    cuff_sweep.closure = {true, wrist, (wrist - P.at(s + "_elbow")).normalized(), 0.6 * rx - P.body_cut(false), 0.6 * rx,
+                          P.cuff_inset(), P.body_cut(false), P.body_cut(false) + 0.6 * rx};
   const int cuff = f.add(std::move(cuff_sweep));
   {  // the part of the cuff that is not closed away
     const Sweep& c = f.sweep_of(cuff);
@@ -1210,16 +1232,19 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
   RawSurface body_raw = polygonize(body_field, grid_around(body_field.box(), body_cell, 2.0 * body_cell));
   simplify(body_raw, body_field, 0.5 * body_cell, body_cell);
 
-  // Each hand on its own grid; each forearm cut just before the wrist, the
-  // hand's cuff a little further on, and the two joined by a strip.
+  // Each hand on its own grid. Each forearm is cut before the wrist and
+  // capped over the hand's cuff or, joining the wrists, joined to the
+  // hand's cut cuff by a strip.
+  const bool join = options.join_wrists;
   std::array<Field, 2> hand_field;
   std::array<RawSurface, 2> hand_raw;
   std::array<std::vector<unsigned>, 2> body_loop, hand_loop;
+  std::vector<unsigned> caps;
   std::array<Vector3d, 2> wrist, distal;
   for (int h = 0; h < 2; ++h) {
     const char side = h == 0 ? 'r' : 'l';
     const std::string s(1, side);
-    const HandBuild built = build_hand(hand_field[h], parts, side, hand_cell);
+    const HandBuild built = build_hand(hand_field[h], parts, side, hand_cell, join);
     hand_field[h].finish(built.root, hand_cell);
     hand_raw[h] = polygonize(hand_field[h], grid_around(built.grid_box, hand_cell, 2.0 * hand_cell));
     simplify(hand_raw[h], hand_field[h], 0.5 * hand_cell, hand_cell);
@@ -1228,57 +1253,44 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
     distal[h] = (wrist[h] - parts.at(s + "_elbow")).normalized();
     // The body's forearm: the vertices near this arm's axis past the cut.
     const Sweep arm = parts.arm(side);
+    const Vector3d plane = wrist[h] + parts.body_cut(join) * distal[h];
     std::vector<char> forearm(body_raw.positions.size());
     for (std::size_t v = 0; v < forearm.size(); ++v) {
       const Vector3d q = body_raw.positions[v] - arm.a;
       const auto section = arm.profile.at(std::clamp(q.dot(arm.w), 0.0, arm.length));
       forearm[v] = std::hypot(q.dot(arm.u) / section[0], q.dot(arm.v) / section[1]) < 1.15 &&
-                   (body_raw.positions[v] - wrist[h]).dot(distal[h]) > parts.body_cut() - 3.0 * body_cell;
+                   (body_raw.positions[v] - plane).dot(distal[h]) > -3.0 * body_cell;
     }
-    body_loop[h] = cut(body_raw, wrist[h] + parts.body_cut() * distal[h], distal[h], forearm, 0.1 * body_cell);
-    hand_loop[h] = cut(hand_raw[h], wrist[h] + parts.hand_cut() * distal[h], -distal[h],
-                       std::vector<char>(hand_raw[h].positions.size(), 1), 0.1 * hand_cell);
-    compact(hand_raw[h], {&hand_loop[h]});
+    body_loop[h] = cut(body_raw, plane, distal[h], forearm, 0.1 * body_cell);
+    if (join) {
+      hand_loop[h] = cut(hand_raw[h], wrist[h] + parts.hand_cut() * distal[h], -distal[h],
+                         std::vector<char>(hand_raw[h].positions.size(), 1), 0.1 * hand_cell);
+      compact(hand_raw[h], {&hand_loop[h]});
+    } else {
+      caps.push_back(cap(body_raw, body_loop[h], plane));
+    }
   }
-  compact(body_raw, {&body_loop[0], &body_loop[1]});
-
-  // Vertex order [r_hand | body, its right wrist loop first and its left
-  // one last | l_hand], so that each hand's range can take in the body's loop
-  // its wrist strip uses: every surface indexes only its own (contiguous)
-  // range, and no vertex is duplicated.
-  const unsigned n_right = static_cast<unsigned>(hand_raw[0].positions.size());
-  const unsigned n_body = static_cast<unsigned>(body_raw.positions.size());
-  const unsigned right_loop = static_cast<unsigned>(body_loop[0].size()), left_loop = static_cast<unsigned>(body_loop[1].size());
-  std::vector<unsigned> body_order;
-  {
-    std::vector<char> on_loop(n_body, 0);
-    for (int h = 0; h < 2; ++h)
-      for (unsigned v : body_loop[h]) on_loop[v] = 1;
-    body_order = body_loop[0];
-    for (unsigned v = 0; v < n_body; ++v)
-      if (!on_loop[v]) body_order.push_back(v);
-    body_order.insert(body_order.end(), body_loop[1].begin(), body_loop[1].end());
-  }
-  std::vector<unsigned> body_index(n_body);  // old body vertex -> global vertex
-  for (unsigned i = 0; i < n_body; ++i) body_index[body_order[i]] = n_right + i;
-  const unsigned left_first = n_right + n_body;
+  compact(body_raw, {&body_loop[0], &body_loop[1], &caps});
 
   SkinnedMesh mesh;
   mesh.bones = make_bones(body);
-  std::vector<Vector3d> all;  // every vertex, in order
-  auto add_vertices = [&](const Field& field, const std::vector<Vector3d>& positions, const std::vector<unsigned>& order,
-                          const std::vector<std::array<unsigned, 3>>& triangles, double cell) {
+  auto append = [&](const std::string& name, const Field& field, const RawSurface& raw, double cell) {
+    SkinSurface surface;
+    surface.name = name;
+    surface.first_vertex = static_cast<unsigned>(mesh.positions.size());
+    surface.vertex_count = static_cast<unsigned>(raw.positions.size());
+    surface.first_triangle = static_cast<unsigned>(mesh.triangles.size());
+    surface.triangle_count = static_cast<unsigned>(raw.triangles.size());
     // Area-weighted face normals stand in where the gradient vanishes.
-    std::vector<Vector3d> face_normal(positions.size(), Vector3d::Zero());
-    for (const auto& t : triangles) {
-      const Vector3d n = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
+    std::vector<Vector3d> face_normal(raw.positions.size(), Vector3d::Zero());
+    for (const auto& t : raw.triangles) {
+      const Vector3d n = (raw.positions[t[1]] - raw.positions[t[0]]).cross(raw.positions[t[2]] - raw.positions[t[0]]);
       for (unsigned v : t) face_normal[v] += n;
     }
-    for (unsigned v : order) {
-      const Vector3d& p = positions[v];
+    for (std::size_t v = 0; v < raw.positions.size(); ++v) {
+      const Vector3d& p = raw.positions[v];
       Vector3d n = field.gradient(p, 0.05 * cell);
       if (n.norm() < 0.1) n = face_normal[v];
-      all.push_back(p);
       mesh.positions.push_back(p.cast<float>());
       mesh.normals.push_back(n.normalized().cast<float>());
       std::array<int, 4> ids;
@@ -1290,35 +1302,37 @@ SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options) {
       mesh.bone_ids.push_back(ids);
       mesh.weights.push_back(weights);
     }
+    for (const auto& t : raw.triangles)
+      mesh.triangles.push_back({t[0] + surface.first_vertex, t[1] + surface.first_vertex, t[2] + surface.first_vertex});
+    mesh.surfaces.push_back(surface);
   };
-  auto identity = [](std::size_t n) {
-    std::vector<unsigned> order(n);
-    for (unsigned i = 0; i < n; ++i) order[i] = i;
-    return order;
-  };
-  add_vertices(hand_field[0], hand_raw[0].positions, identity(n_right), hand_raw[0].triangles, hand_cell);
-  add_vertices(body_field, body_raw.positions, body_order, body_raw.triangles, body_cell);
-  add_vertices(hand_field[1], hand_raw[1].positions, identity(hand_raw[1].positions.size()), hand_raw[1].triangles,
-               hand_cell);
-
-  mesh.surfaces = {{"body", n_right, n_body, 0, 0},
-                   {"r_hand", 0, n_right + right_loop, 0, 0},
-                   {"l_hand", left_first - left_loop, left_loop + static_cast<unsigned>(hand_raw[1].positions.size()), 0, 0}};
-  for (const auto& t : body_raw.triangles) mesh.triangles.push_back({body_index[t[0]], body_index[t[1]], body_index[t[2]]});
-  mesh.surfaces[0].triangle_count = static_cast<unsigned>(mesh.triangles.size());
-  // Each hand, then its wrist strip. Both cuts lie where both fields are the
-  // arm sweep alone (same shape, same weights), so the strip lies on the
-  // forearm's surface and moves with it.
+  append("body", body_field, body_raw, body_cell);
+  for (std::size_t c = 0; c < caps.size(); ++c) mesh.normals[caps[c]] = distal[c].cast<float>();  // inside the arm
   for (int h = 0; h < 2; ++h) {
-    const unsigned offset = h == 0 ? 0 : left_first;
-    SkinSurface& surface = mesh.surfaces[1 + h];
-    surface.first_triangle = static_cast<unsigned>(mesh.triangles.size());
-    for (const auto& t : hand_raw[h].triangles) mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-    std::vector<unsigned> ring, cuff = hand_loop[h];
-    for (unsigned v : body_loop[h]) ring.push_back(body_index[v]);
-    for (unsigned& v : cuff) v += offset;
-    zip(all, ring, cuff, wrist[h], distal[h], mesh.triangles);
-    surface.triangle_count = static_cast<unsigned>(mesh.triangles.size()) - surface.first_triangle;
+    if (!join) {
+      append(h == 0 ? "r_hand" : "l_hand", hand_field[h], hand_raw[h], hand_cell);
+      continue;
+    }
+    // The hand takes its wrist strip, made on its own copy of the body's
+    // cut loop (so that the surfaces partition the vertices and each indexes
+    // only its own), listed in `welds`. Both cuts lie where both fields are
+    // the arm sweep alone, so a copy has its original's point and weights,
+    // and the strip lies on the forearm's surface and moves with it.
+    RawSurface& hand = hand_raw[h];
+    const unsigned copies = static_cast<unsigned>(hand.positions.size());
+    std::vector<unsigned> ring;
+    for (unsigned v : body_loop[h]) {
+      ring.push_back(static_cast<unsigned>(hand.positions.size()));
+      hand.positions.push_back(body_raw.positions[v]);
+    }
+    zip(hand.positions, ring, hand_loop[h], wrist[h], distal[h], hand.triangles);
+    append(h == 0 ? "r_hand" : "l_hand", hand_field[h], hand, hand_cell);
+    const unsigned first = mesh.surfaces.back().first_vertex;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const unsigned from = body_loop[h][i], to = first + copies + static_cast<unsigned>(i);
+      mesh.normals[to] = mesh.normals[from];
+      mesh.welds.push_back({from, to});
+    }
   }
 
   for (const Eigen::Isometry3d& t : bone_transforms(body, mesh, parts.bind)) mesh.inverse_bind.push_back(t.inverse());

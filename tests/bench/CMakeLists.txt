@@ -37,3 +37,9 @@ target_link_libraries(output_bench PRIVATE prehend::plans benchmark::benchmark)
 target_compile_definitions(output_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.output_smoke COMMAND output_bench --benchmark_min_time=0.01 --benchmark_filter=BM_Render/msaa:0/png:0)
 set_tests_properties(bench.output_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Render")
+
+# Sweeps: hand sizes x products on both cores.
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE prehend::plans benchmark::benchmark)
+add_test(NAME bench.sweep_smoke COMMAND sweep_bench --benchmark_filter=BM_Sweep/2/)
+set_tests_properties(bench.sweep_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Sweep/2")

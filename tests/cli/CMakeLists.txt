@@ -93,3 +93,7 @@ prehend_glass_test(export_bvh_rig 0 "wrote .*animation.bvh" export ${GLASS_OUT} 
 prehend_glass_test(export_fbx_csv 0 "wrote .*animation.fbx.*wrote .*tracks.csv" export ${GLASS_OUT} --format fbx --format csv)
 prehend_cli_test(export_no_run 2 "error: .*run.prehend: no saved run here" export ${CMAKE_CURRENT_BINARY_DIR} --format glb)
 prehend_cli_test(export_bad_naming 2 "--naming: .*not in" export ${GLASS_OUT} --format bvh --naming maya)
+
+# A small sweep: two hands, two products.
+prehend_cli_test(sweep_small 0 "hand \\(mm\\) +product.*170 +cylinder_60 .*200 +prism_75 .*wrote .*sweep.csv, .*sweep.svg and 4 scenes" sweep --out ${CMAKE_CURRENT_BINARY_DIR}/out_sweep --hand-length 0.17 --hand-length 0.20 --product cylinder:60 --product prism:75)
+prehend_cli_test(sweep_bad_product 2 "error: --product must be cylinder:MM, prism:MM \\(5 .. 400 mm\\) or paper, got 'cone:50'" sweep --out ${CMAKE_CURRENT_BINARY_DIR}/out_sweep_bad --product cone:50)

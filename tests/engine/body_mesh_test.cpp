@@ -1,6 +1,7 @@
-// The skinned body mesh: one closed, outward-facing 2-manifold skin, to
-// scale, with valid weights that follow the skeleton (and do not collapse the
-// forearm when it pronates), for any size of body and hand.
+// The skinned body mesh: closed, outward-facing 2-manifold skin (body and
+// hands, or one surface with join_wrists), to scale, with valid weights that
+// follow the skeleton (and do not collapse the forearm when it pronates),
+// for any size of body and hand.
 
 #include "prehend/engine/body_mesh.h"
 
@@ -56,12 +57,26 @@ Vector3d at(const Body& body, const BodyState& state, const std::string& joint) 
 
 std::uint64_t edge_key(unsigned a, unsigned b) { return std::uint64_t(a) << 32 | b; }
 
-// Every directed edge once and its reverse once (closed, consistently
-// oriented, no edge shared by more than two triangles); every vertex used,
-// its triangles one fan (no pinched vertex). Returns "" or the first problem.
+// The mesh's triangles with each wrist copy welded to its body vertex.
+std::vector<std::array<unsigned, 3>> welded(const SkinnedMesh& m) {
+  std::vector<unsigned> to(m.positions.size());
+  for (unsigned v = 0; v < to.size(); ++v) to[v] = v;
+  for (const auto& [body, hand] : m.welds) to[hand] = body;
+  std::vector<std::array<unsigned, 3>> out = m.triangles;
+  for (auto& t : out)
+    for (unsigned& v : t) v = to[v];
+  return out;
+}
+
+// Once welded: every directed edge once and its reverse once (closed,
+// consistently oriented, no edge shared by more than two triangles); every
+// vertex but the welded copies used, its triangles one fan (no pinched
+// vertex). Returns "" or the first problem.
 std::string manifold_problem(const SkinnedMesh& m) {
-  const std::vector<std::array<unsigned, 3>>& triangles = m.triangles;
+  const std::vector<std::array<unsigned, 3>> triangles = welded(m);
   const std::size_t nv = m.positions.size();
+  std::vector<char> copy(nv, 0);
+  for (const auto& w : m.welds) copy[w[1]] = 1;
   std::unordered_map<std::uint64_t, int> directed;
   std::vector<std::vector<std::pair<unsigned, unsigned>>> fan(nv);  // (next, next-next) around each vertex
   for (const auto& t : triangles) {
@@ -79,6 +94,7 @@ std::string manifold_problem(const SkinnedMesh& m) {
     if (reverse == directed.end() || reverse->second != 1) return "an edge without its opposite (a hole)";
   }
   for (std::size_t v = 0; v < nv; ++v) {
+    if (copy[v]) continue;
     if (fan[v].empty()) return "an unused vertex";
     std::unordered_map<unsigned, unsigned> next;
     for (const auto& [a, b] : fan[v]) next[a] = b;
@@ -93,8 +109,13 @@ std::string manifold_problem(const SkinnedMesh& m) {
   return "";
 }
 
+// V - E + F once welded (2 for a sphere; closed surfaces add up).
 long euler_characteristic(const SkinnedMesh& m) {
-  return long(m.positions.size()) - long(3 * m.triangles.size() / 2) + long(m.triangles.size());
+  return long(m.positions.size() - m.welds.size()) - long(3 * m.triangles.size() / 2) + long(m.triangles.size());
+}
+
+long euler_characteristic(const SkinSurface& s) {
+  return long(s.vertex_count) - long(3 * s.triangle_count / 2) + long(s.triangle_count);
 }
 
 double signed_volume(const std::vector<Vector3f>& p, const SkinnedMesh& m) {
@@ -193,42 +214,74 @@ double section_area(const std::vector<Vector3f>& p, const SkinnedMesh& m, const 
   return area;
 }
 
-TEST(BodyMesh, IsOneClosedConsistentlyOrientedTwoManifold) {
+TEST(BodyMesh, IsThreeClosedConsistentlyOrientedTwoManifolds) {
   const SkinnedMesh& m = built().mesh;
   EXPECT_EQ(manifold_problem(m), "");
-  // One sphere: the hands joined to the forearms at the wrists, no handle
-  // (no arm grown onto the hip, no fingers grown together).
-  EXPECT_EQ(euler_characteristic(m), 2);
+  EXPECT_TRUE(m.welds.empty());
+  // Body and hands each one sphere: no handle (no arm grown onto the hip, no
+  // fingers grown together), no stray piece.
+  ASSERT_EQ(m.surfaces.size(), 3u);
+  for (const SkinSurface& s : m.surfaces) EXPECT_EQ(euler_characteristic(s), 2) << s.name;
+  EXPECT_EQ(euler_characteristic(m), 6);
   EXPECT_EQ(m.normals.size(), m.positions.size());
 }
 
-TEST(BodyMesh, EachSurfaceIsSelfContained) {
+TEST(BodyMesh, SurfacesPartitionTheMeshAndEachIndexesItsOwnVertices) {
   const SkinnedMesh& m = built().mesh;
   ASSERT_EQ(m.surfaces.size(), 3u);
   EXPECT_EQ(m.surfaces[0].name, "body");
   EXPECT_EQ(m.surfaces[1].name, "r_hand");
   EXPECT_EQ(m.surfaces[2].name, "l_hand");
-  // Triangles: body, right hand, left hand, one after the other.
-  unsigned triangles = 0;
+  unsigned vertices = 0, triangles = 0;
   for (const SkinSurface& s : m.surfaces) {
+    EXPECT_EQ(s.first_vertex, vertices);
     EXPECT_EQ(s.first_triangle, triangles);
+    vertices += s.vertex_count;
     triangles += s.triangle_count;
+    for (unsigned t = s.first_triangle; t < s.first_triangle + s.triangle_count; ++t)
+      for (unsigned v : m.triangles[t]) ASSERT_TRUE(v >= s.first_vertex && v < s.first_vertex + s.vertex_count) << s.name;
   }
+  EXPECT_EQ(vertices, m.positions.size());
   EXPECT_EQ(triangles, m.triangles.size());
-  // A surface's triangles index only its own range (it can be drawn alone).
+}
+
+TEST(BodyMesh, JoiningTheWristsMakesOneClosedSurfaceOnceWelded) {
+  const Body& body = built().body;
+  BodyMeshOptions options;
+  options.join_wrists = true;
+  const SkinnedMesh m = make_body_mesh(body, options);
+  EXPECT_EQ(manifold_problem(m), "");
+  EXPECT_EQ(euler_characteristic(m), 2);  // one sphere
+  EXPECT_EQ(weight_problem(m), "");
+  // Each weld: a body vertex and its copy at the end of a hand's range, the
+  // same point, normal and weights (so they stay together in every pose);
+  // a loop of a few dozen round each wrist.
+  std::size_t right = 0;
+  for (const auto& [b, h] : m.welds) {
+    ASSERT_LT(b, m.surfaces[0].vertex_count);
+    ASSERT_GE(h, m.surfaces[1].first_vertex);
+    right += h < m.surfaces[2].first_vertex;
+    EXPECT_EQ(m.positions[b], m.positions[h]);
+    EXPECT_EQ(m.normals[b], m.normals[h]);
+    EXPECT_EQ(m.bone_ids[b], m.bone_ids[h]);
+    EXPECT_EQ(m.weights[b], m.weights[h]);
+  }
+  EXPECT_GT(right, 10u);
+  EXPECT_LT(right, 100u);
+  EXPECT_EQ(m.welds.size(), 2 * right);  // mirror images
+  // Surfaces still index only their own vertices.
   for (const SkinSurface& s : m.surfaces)
     for (unsigned t = s.first_triangle; t < s.first_triangle + s.triangle_count; ++t)
       for (unsigned v : m.triangles[t]) ASSERT_TRUE(v >= s.first_vertex && v < s.first_vertex + s.vertex_count) << s.name;
-  // Vertices: [r_hand | body | l_hand], each hand's range overlapping the
-  // body's by its wrist loop (a few dozen vertices) and nothing more.
-  const SkinSurface &body = m.surfaces[0], &right = m.surfaces[1], &left = m.surfaces[2];
-  EXPECT_EQ(right.first_vertex, 0u);
-  const unsigned right_overlap = right.vertex_count - body.first_vertex;
-  const unsigned left_overlap = body.first_vertex + body.vertex_count - left.first_vertex;
-  EXPECT_GT(right_overlap, 10u);
-  EXPECT_LT(right_overlap, 100u);
-  EXPECT_EQ(left_overlap, right_overlap);  // mirror images
-  EXPECT_EQ(left.first_vertex + left.vertex_count, m.positions.size());
+  // Posed, each copy stays on its original.
+  BodyState state(body);
+  state.q[body.dof("r_radiocarpal.twist")] = 70 * kDeg;
+  state.q[body.dof("l_radiocarpal.flexion")] = 60 * kDeg;
+  state.q[body.dof("r_elbow.flexion")] = 90 * kDeg;
+  forward_kinematics(body, state);
+  std::vector<Vector3f> p, n;
+  pose_mesh(body, m, state, p, n);
+  for (const auto& [b, h] : m.welds) EXPECT_EQ(p[b], p[h]);
 }
 
 TEST(BodyMesh, NormalsPointOutwards) {
@@ -238,11 +291,24 @@ TEST(BodyMesh, NormalsPointOutwards) {
   const double volume = signed_volume(m.positions, m);
   EXPECT_GT(volume, 0.045);
   EXPECT_LT(volume, 0.085);
-  // The vertex normals (the field's gradient) agree with the faces.
+  // The vertex normals (the field's gradient) agree with the faces; not
+  // counting the two flat caps closing the forearms at the wrist cut (hidden
+  // under the hand's cuff), whose rims carry the forearm's normals. A cap is
+  // a fan round a hub whose triangles all face its own normal.
+  std::vector<int> fan_size(m.positions.size(), 0), flat(m.positions.size(), 0);
+  for (const auto& t : m.triangles) {
+    const Vector3f face = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
+    for (unsigned v : t) ++fan_size[v], flat[v] += face.dot(m.normals[v]) > 0.9999f;
+  }
+  int caps = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) caps += fan_size[v] >= 8 && flat[v] == fan_size[v];
+  EXPECT_EQ(caps, 2);
   std::size_t weak = 0, compared = 0;
   for (const auto& t : m.triangles) {
     const Vector3f face = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
-    if (face.norm() < 1e-10f) continue;
+    bool on_cap = false;
+    for (unsigned v : t) on_cap |= fan_size[v] >= 8 && flat[v] == fan_size[v];
+    if (face.norm() < 1e-10f || on_cap) continue;
     for (unsigned v : t) {
       ++compared;
       const float cosine = face.normalized().dot(m.normals[v]);
@@ -504,7 +570,7 @@ TEST_P(BodyMeshSizes, IsClosedWeightedAndToScale) {
   const SkinnedMesh& m = b.mesh;
   const Measurements& size = body.measurements();
   EXPECT_EQ(manifold_problem(m), "");
-  EXPECT_EQ(euler_characteristic(m), 2);
+  for (const SkinSurface& s : m.surfaces) EXPECT_EQ(euler_characteristic(s), 2) << s.name;
   EXPECT_GT(signed_volume(m.positions, m), 0.0);
   EXPECT_EQ(weight_problem(m), "");
   EXPECT_EQ(separation_problem(body, m), "");

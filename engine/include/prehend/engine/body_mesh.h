@@ -22,12 +22,17 @@
 // by construction; short edges are then collapsed under the link condition
 // (no slivers, no flipped triangles). Normals are the field's gradient.
 // The body is polygonised on one grid (body_cell) and each hand on a finer
-// one (hand_cell). Each forearm is cut a little before the wrist, the hand's
-// piece of forearm (its cuff) a few millimetres further on, where both
-// fields are the same arm sweep, and a strip of triangles (counted with the
-// hand) joins the two cut loops. The result is ONE closed 2-manifold (Euler
-// characteristic 2): no overlap, no duplicated vertex and no visible seam at
-// the wrists, in any pose.
+// one (hand_cell): three closed surfaces. Each forearm is cut at a plane a
+// centimetre before the wrist crease and capped there; the hand's piece of
+// forearm (its cuff) carries on under it, 2 mm inside (deeper than the
+// body's facets sag), and closes off a finger's breadth further back. So
+// the skin changes from body to hand at a clean, planar ring, a 2 mm step
+// like a wrist crease, and the two overlap only out of sight. Both are
+// skinned by the same weights there, so they move together in every pose.
+// With `join_wrists` the forearm and the cuff are instead cut where both
+// fields are the same arm sweep and joined by a strip of triangles (on the
+// hand's copies of the body's loop vertices, listed in `welds`): welding
+// those pairs gives ONE closed 2-manifold with no seam at all.
 //
 // Skinning weights: every sweep belongs to a bone, or ramps through several
 // along its axis (torso: pelvis, lumbar, thoracic; arm: shoulder, elbow,
@@ -76,11 +81,11 @@ struct SkinBone {
 };
 
 /// The part of the mesh made on one grid: a contiguous range of vertices and
-/// of triangles; its triangles index only its own range, so it can be drawn
-/// on its own. Vertices are ordered [r_hand | body | l_hand]; a hand's
-/// triangles end with its wrist strip, whose body-side loop is the first
-/// (right) or last (left) vertices of the body, so the hands' vertex ranges
-/// overlap the body's by those loops.
+/// of triangles (the surfaces partition both, in the order body, r_hand,
+/// l_hand), a closed surface whose triangles index only its own vertices.
+/// With join_wrists, a hand's range ends with its copies of the body's
+/// wrist loop and its triangles with the wrist strip, and body and hands are
+/// open there (closed once welded).
 struct SkinSurface {
   std::string name;  ///< "body", "r_hand", "l_hand"
   unsigned first_vertex = 0, vertex_count = 0;
@@ -99,8 +104,12 @@ struct SkinnedMesh {
   /// Inverse of every bone's world transform at the bind pose (glTF's
   /// inverseBindMatrices): skinning matrix of bone b = bone_transforms(...)[b] * inverse_bind[b].
   std::vector<Eigen::Isometry3d> inverse_bind;
-  /// "body", "r_hand", "l_hand", in that order (their triangles in that order too).
+  /// "body", "r_hand", "l_hand", in that order.
   std::vector<SkinSurface> surfaces;
+  /// join_wrists only: (body vertex, hand vertex) pairs at the wrists, the
+  /// same point, normal and weights; identifying each pair closes the mesh.
+  /// (Exporters that join identical vertices, such as assimp's glTF, weld them.)
+  std::vector<std::array<unsigned, 2>> welds;
 };
 
 struct BodyMeshOptions {
@@ -112,6 +121,9 @@ struct BodyMeshOptions {
   double body_cell = 0.010;
   double hand_cell = 0.0025;
   bool scale_with_body = true;
+  /// Join each hand to its forearm with a strip (one closed surface once
+  /// `welds` are applied) rather than overlapping them under a capped cut.
+  bool join_wrists = false;
 };
 
 /// The skinned mesh of `body` (deterministic: the same body and options give
