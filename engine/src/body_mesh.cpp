@@ -33,13 +33,6 @@ double bump(double t) {
   return u * u;
 }
 
-// x^2 / 2l up to x = l, then slope 1: starts tangentially and keeps the
-// field's gradient bounded.
-double soft_ramp(double x, double l) {
-  if (x <= 0.0) return 0.0;
-  return x < l ? x * x / (2.0 * l) : x - 0.5 * l;
-}
-
 // Polynomial smooth minimum (Quilez): the two surfaces are filleted over a
 // band k wide and never bulge by more than k/4. `share` is the part of the
 // result that comes from `a` (1: a alone); the weights are blended with it.
@@ -94,21 +87,16 @@ Influences mix(const Influences& a, double t, const Influences& b) {
 // ---------------------------------------------------------------------------
 // The shapes.
 
-// The hand's piece of forearm (the cuff) is closed off inside the body's
-// forearm so that the hand's grid holds a closed surface: it shrinks away
-// before sigma = -start (sigma: distance past the wrist along the forearm).
-// Where it runs under the body's forearm it is also set `inset` inside it
-// (deeper than the body grid's facets sag), back on it by sigma = fade_to.
-struct Closure {
+// Where the hand's piece of forearm (the cuff) runs under the body's
+// forearm, it is set `depth` inside it (deeper than the body grid's facets
+// sag), back on it by sigma = to (sigma: distance past the wrist).
+struct Inset {
   bool on = false;
   Vector3d origin = Vector3d::Zero(), dir = Vector3d::Zero();  // the wrist centre, distal
-  double start = 0.0, ramp = 0.0;
-  double inset = 0.0, fade_from = 0.0, fade_to = 0.0;
+  double depth = 0.0, from = 0.0, to = 0.0;
 
   double offset(const Vector3d& p) const {
-    if (!on) return 0.0;
-    const double sigma = (p - origin).dot(dir);
-    return soft_ramp(-sigma - start, ramp) + (inset > 0.0 ? inset * (1.0 - smoothstep(fade_from, fade_to, sigma)) : 0.0);
+    return on ? depth * (1.0 - smoothstep(from, to, (p - origin).dot(dir))) : 0.0;
   }
 };
 
@@ -165,20 +153,21 @@ struct Sweep {
   Profile profile;
   double cap_a = 0.0, cap_b = 0.0;
   std::vector<Station> stations;
-  Closure closure;
+  double start = 0.0;  // the sweep begins this far along its axis (cap_a rounds it there)
+  Inset inset;
 
   // Quilez's ellipsoid distance estimate k0 (k0 - 1) / k1 on the cross-section
   // (and on the end caps): exact on the axes, close elsewhere.
   double distance(const Vector3d& p) const {
     const Vector3d q = p - a;
-    const double h = q.dot(w), s = std::clamp(h, 0.0, length), e = h - s;
+    const double h = q.dot(w), s = std::clamp(h, start, length), e = h - s;
     const auto [ru, rv, cu, cv] = profile.at(s);
     const double rw = e < 0.0 ? cap_a : cap_b;
     const double x = (q.dot(u) - cu) / ru, y = (q.dot(v) - cv) / rv, z = e / rw;
     const double k0 = std::sqrt(x * x + y * y + z * z);
     const double k1 = std::sqrt(x * x / (ru * ru) + y * y / (rv * rv) + z * z / (rw * rw));
     const double d = k1 > 1e-12 ? k0 * (k0 - 1.0) / k1 : -std::min({ru, rv, rw});
-    return d + closure.offset(p);
+    return d + inset.offset(p);
   }
 
   void influences(const Vector3d& p, Influences& out) const {
@@ -1080,19 +1069,20 @@ HandBuild build_hand(Field& f, const Parts& P, char side, double cell, bool join
   };
 
   Sweep cuff_sweep = P.arm(side);
+  // The cuff: the arm sweep from a little behind the cut (or, under the
+  // capped forearm, a finger radius behind it), rounded off there.
   const double rx = P.wrist_rx();
-  if (join)  // cut at hand_cut; closed a few cells further back
-    cuff_sweep.closure = {true, wrist, (wrist - P.at(s + "_elbow")).normalized(), 3.0 * cell - P.hand_cut(), 0.6 * rx};
-  else  // under the body's capped forearm, closed a finger radius further back
-    cuff_sweep.closure = {true, wrist, (wrist - P.at(s + "_elbow")).normalized(), 0.6 * rx - P.body_cut(false), 0.6 * rx,
-                          P.cuff_inset(), P.body_cut(false), P.body_cut(false) + 0.6 * rx};
+  const Vector3d distal = (wrist - P.at(s + "_elbow")).normalized();
+  const double back = join ? P.hand_cut() - 3.0 * cell : P.body_cut(false) - 0.6 * rx;
+  cuff_sweep.start = (wrist + back * distal - cuff_sweep.a).dot(cuff_sweep.w);
+  cuff_sweep.cap_a = 0.8 * rx;
+  if (!join) cuff_sweep.inset = {true, wrist, distal, P.cuff_inset(), P.body_cut(false), P.body_cut(false) + 0.6 * rx};
   const int cuff = f.add(std::move(cuff_sweep));
-  {  // the part of the cuff that is not closed away
+  {  // the cuff's extent, for the grid
     const Sweep& c = f.sweep_of(cuff);
-    const auto section = c.profile.at((wrist - c.a).dot(c.w) - c.closure.start);
+    const auto section = c.profile.at(c.start);
     const double r = std::max({section[0], section[1], c.profile.y.back()[0], c.profile.y.back()[1]});
-    const double back = c.closure.start + 1.2 * r + 0.5 * c.closure.ramp;
-    Box b(Vector3d(wrist - back * c.closure.dir));
+    Box b(Vector3d(c.a + (c.start - c.cap_a) * c.w));
     b.extend(Vector3d(c.a + (c.length + c.cap_b) * c.w));
     b.min().array() -= r;
     b.max().array() += r;

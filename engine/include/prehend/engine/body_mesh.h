@@ -127,7 +127,7 @@ struct BodyMeshOptions {
 };
 
 /// The skinned mesh of `body` (deterministic: the same body and options give
-/// a byte-identical mesh). About 33k body and 13k triangles per hand at the
+/// a byte-identical mesh). About 33k body and 14k triangles per hand at the
 /// defaults, in about 0.4 s.
 SkinnedMesh make_body_mesh(const Body& body, const BodyMeshOptions& options = {});
 
