@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <cstdio>
 
 #include "hand_support.h"
+#include "prehend/behaviors/grasp_frames.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/motor/programs.h"
 
@@ -14,9 +16,15 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
   const GraspType& type = find_grasp_type(p_.type);
   type_ = type;
+  close_fingers(ctx, p_.duration);
+}
+
+void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
+  Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
-  const HandPostures postures = hand_postures(body, p_.side, type, hand.thumb_variant);
-  for (int f : type.active_fingers) {
+  const HandPostures postures = hand_postures(body, p_.side, type_, hand.thumb_variant);
+  fingers_.clear();
+  for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
     // The finger's sensors (hand_sensors.h order): three segments, then the tip.
     std::vector<std::pair<SensorId, int>> sensors;
@@ -29,13 +37,49 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
     const std::vector<double> closed(postures.closed.begin() + first_dof,
                                      postures.closed.begin() + first_dof + chain.dofs.size());
     fingers_.emplace_back(f, run(ctx, std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed,
-                                                                           sensors, p_.duration, object_)));
+                                                                           sensors, duration, object_)));
   }
 }
 
+bool GraspBehavior::palm_touches(BehaviorContext& ctx) const {
+  const SensorId palm = ctx.actor.hand(p_.side).first_sensor + 20;
+  for (const SensorContact& c : ctx.world.contacts())
+    if (c.sensor == palm && c.object == object_) return true;
+  return false;
+}
+
 void GraspBehavior::on_update(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  if (phase_ == Phase::PalmIn) {
+    const auto* in = static_cast<const ApproachProgram*>(ctx.actor.motor->program(palm_in_));
+    if (in->running()) return;
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "palm drawn %.1f mm onto the part%s, fingers closed again", 1000 * in->travelled(),
+                  in->status() == ProgramStatus::ReachedGoal ? "" : (" (" + in->reason() + ")").c_str());
+    set_detail(buf);
+    phase_ = Phase::Reclosing;
+    close_fingers(ctx, 0.5 * p_.duration);  // the rest of the way: the fingers are nearly there
+    return;
+  }
   for (const auto& [f, id] : fingers_)
     if (ctx.actor.motor->program(id)->running()) return;
+  if (phase_ == Phase::Closing && type_.palm && !p_.bimanual && !palm_touches(ctx)) {
+    // Draw the palm along its normal onto the part, 3 cm/s, no sensor deeper than the tolerance.
+    const Body& body = *ctx.actor.body;
+    const Eigen::Isometry3d wrist_from_tool = palm_frame(body, p_.side);
+    const Eigen::Isometry3d tool = ctx.actor.state->world_from_joint[hand.arm->tip] * wrist_from_tool;
+    const Eigen::Vector3d normal = (p_.side == 'l' ? -1.0 : 1.0) * tool.linear().col(0);
+    constexpr double kReach = 0.025;  // the palm's clearance and the reach's largest stand-off, and more
+    palm_in_ = run(ctx, std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
+                                                          kReach, 0.03, ctx.actor.sensors(hand), hand.first_sensor + 20,
+                                                          object_));
+    phase_ = Phase::PalmIn;
+    return;
+  }
+  finish(ctx);
+}
+
+void GraspBehavior::finish(BehaviorContext& ctx) {
   // Every finger has stopped: which ones touch the object?
   Hand& hand = ctx.actor.hand(p_.side);
   GraspRecord record;

@@ -124,6 +124,60 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   }
 }
 
+// ------------------------------------------------------------------ Approach
+
+ApproachProgram::ApproachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
+                                 const Eigen::Vector3d& direction, double distance, double speed,
+                                 std::vector<SensorId> sensors, SensorId stop_sensor, ObjectId target, int priority)
+    : MotorProgram(std::move(name), arm.dofs, priority),
+      body_(body),
+      arm_(arm),
+      ik_(body, arm, tip_from_tool),
+      direction_(direction.normalized()),
+      distance_(distance),
+      speed_(speed),
+      sensors_(std::move(sensors)),
+      stop_sensor_(stop_sensor),
+      target_(target),
+      scratch_(body) {}
+
+void ApproachProgram::start(const MotorContext& ctx) { start_pose_ = ik_.tool_pose(ctx.state, ctx.state.q); }
+
+bool ApproachProgram::too_deep(const MotorContext& ctx, const Eigen::VectorXd& q) {
+  scratch_.q = q;
+  scratch_.world_from_body = ctx.state.world_from_body;
+  const JointId base = arm_.joints.front();
+  scratch_.world_from_joint = ctx.state.world_from_joint;
+  update_subtree(body_, base, scratch_);
+  ctx.world.query(sensors_, scratch_, query_);
+  for (const SensorContact& c : query_)
+    if (c.state == ContactState::Collide) return true;
+  return false;
+}
+
+void ApproachProgram::update(const MotorContext& ctx, std::span<double> targets) {
+  IkOptions track;
+  track.max_attempts = 1;
+  // The whole step if it keeps every sensor within the tolerance, else
+  // halved until it does (down to 0.02 mm: then nothing fits).
+  for (double step = std::min(speed_ * ctx.dt, distance_ - travelled_); step > 2e-5; step *= 0.5) {
+    Eigen::Isometry3d goal = start_pose_;
+    goal.translation() += (travelled_ + step) * direction_;
+    q_ = ctx.state.q;
+    if (!ik_.solve(ctx.state, goal, q_, track).converged()) continue;
+    if (too_deep(ctx, q_)) continue;
+    for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
+    travelled_ += step;
+    return;
+  }
+  stop_with(travelled_ >= distance_ - 1e-9 ? "went the whole way without touching" : "no step fits");
+}
+
+void ApproachProgram::sense(const MotorContext& ctx) {
+  for (const SensorContact& c : ctx.world.contacts())
+    if (c.sensor == stop_sensor_ && c.object == target_) return finish();
+}
+
 // --------------------------------------------------------------- CloseFinger
 
 CloseFingerProgram::CloseFingerProgram(std::string name, const Body& body, const Chain& finger,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -161,6 +162,10 @@ TEST(TakeGlass, SucceedsWithEveryFingerOnTheGlass) {
   const GraspRecord& g = r.grasps[0];
   EXPECT_EQ(g.object, "glass");
   EXPECT_EQ(g.touching_fingers, (std::vector<int>{1, 2, 3, 4, 5}));
+  // The palm was drawn onto the glass: it opposes the fingers, and the grasp holds.
+  EXPECT_TRUE(std::any_of(g.contacts.begin(), g.contacts.end(), [](const GraspContact& c) { return c.finger == 0; }));
+  EXPECT_TRUE(g.force_closure);
+  EXPECT_GT(g.epsilon, 0.02);
   for (const GraspContact& c : g.contacts) {
     EXPECT_LE(c.contact.depth, 0.002) << c.sensor;
     EXPECT_GT(c.contact.normal.norm(), 0.99);

@@ -54,10 +54,17 @@ class GraspBehavior : public Behavior {
  private:
   void on_start(BehaviorContext& ctx) override;
   void on_update(BehaviorContext& ctx) override;
+  void close_fingers(BehaviorContext& ctx, double duration);
+  bool palm_touches(BehaviorContext& ctx) const;
+  void finish(BehaviorContext& ctx);
   Params p_;
   GraspType type_;
   ObjectId object_ = -1;
   std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
+  // A wrap whose fingers stopped with the palm off the part draws the palm
+  // onto it (the part pulled into the hand), then closes the fingers again.
+  enum class Phase { Closing, PalmIn, Reclosing } phase_ = Phase::Closing;
+  ProgramId palm_in_ = -1;
 };
 
 /// Carries the held object by an offset (lift: straight up), keeping the

@@ -92,6 +92,40 @@ class ReachProgram : public MotorProgram {
   Eigen::VectorXd q_;
 };
 
+/// Moves the tool frame in a straight line along `direction` (world, unit)
+/// at `speed`, for at most `distance`, solving arm IK every tick. Before each
+/// step it checks where `sensors` would be: a step that would put one
+/// deeper than the tolerance is halved until it does not (paper 001 §4.3's
+/// dichotomy); it reaches its goal when `stop_sensor` touches `target` (the
+/// palm drawn onto the part) and stops when no step fits or the way ends.
+class ApproachProgram : public MotorProgram {
+ public:
+  ApproachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
+                  const Eigen::Vector3d& direction, double distance, double speed, std::vector<SensorId> sensors,
+                  SensorId stop_sensor, ObjectId target, int priority = priority::kMove);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+  void sense(const MotorContext& ctx) override;
+  /// How far it went (m).
+  double travelled() const { return travelled_; }
+
+ private:
+  bool too_deep(const MotorContext& ctx, const Eigen::VectorXd& q);
+  const Body& body_;
+  const Chain& arm_;
+  ArmIk ik_;
+  Eigen::Vector3d direction_;
+  double distance_, speed_;
+  std::vector<SensorId> sensors_;
+  SensorId stop_sensor_;
+  ObjectId target_;
+  Eigen::Isometry3d start_pose_ = Eigen::Isometry3d::Identity();
+  double travelled_ = 0.0;
+  BodyState scratch_;
+  Eigen::VectorXd q_;
+  std::vector<SensorContact> query_;
+};
+
 class CloseFingerProgram : public MotorProgram {
  public:
   /// Closes `finger` from its values at start towards `closed` (one value per
