@@ -61,9 +61,22 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
     close_fingers(ctx, 0.5 * p_.duration);  // the rest of the way: the fingers are nearly there
     return;
   }
-  for (const auto& [f, id] : fingers_)
-    if (ctx.actor.motor->program(id)->running()) return;
+  if (phase_ != Phase::ThumbOpen)
+    for (const auto& [f, id] : fingers_)
+      if (ctx.actor.motor->program(id)->running()) return;
   if (phase_ == Phase::Closing && type_.palm && !p_.bimanual && !palm_touches(ctx)) {
+    // The thumb beside the palm would be pushed into the part: it opens
+    // first, and closes again with the others once the palm is on.
+    const HandPostures postures = hand_postures(*ctx.actor.body, p_.side, type_, hand.thumb_variant);
+    const std::vector<DofId>& thumb = hand.fingers[0]->dofs;
+    thumb_open_ = run(ctx, MoveJointsProgram::to("open " + hand.fingers[0]->name, thumb,
+                                                 std::vector<double>(postures.wide.begin(), postures.wide.begin() + thumb.size()),
+                                                 0.2, priority::kGrasp));
+    phase_ = Phase::ThumbOpen;
+    return;
+  }
+  if (phase_ == Phase::ThumbOpen) {
+    if (ctx.actor.motor->program(thumb_open_)->running()) return;
     // Draw the palm along its normal onto the part, 3 cm/s, no sensor deeper than the tolerance.
     const Body& body = *ctx.actor.body;
     const Eigen::Isometry3d wrist_from_tool = palm_frame(body, p_.side);

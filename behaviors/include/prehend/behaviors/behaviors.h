@@ -63,8 +63,8 @@ class GraspBehavior : public Behavior {
   std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
   // A wrap whose fingers stopped with the palm off the part draws the palm
   // onto it (the part pulled into the hand), then closes the fingers again.
-  enum class Phase { Closing, PalmIn, Reclosing } phase_ = Phase::Closing;
-  ProgramId palm_in_ = -1;
+  enum class Phase { Closing, ThumbOpen, PalmIn, Reclosing } phase_ = Phase::Closing;
+  ProgramId palm_in_ = -1, thumb_open_ = -1;
 };
 
 /// Carries the held object by an offset (lift: straight up), keeping the
