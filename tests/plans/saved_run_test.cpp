@@ -18,7 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SavedFolder {
-  fs::path dir = fs::temp_directory_path() / "prehend_saved_run_test";
+  // One folder a test: ctest runs the tests of this file in parallel.
+  fs::path dir = fs::temp_directory_path() /
+                 (std::string("prehend_saved_run_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   Plan plan = load_plan(PREHEND_SOURCE_DIR "/examples/take_glass.xml");
   RunResult result;
   SavedFolder() {

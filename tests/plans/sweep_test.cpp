@@ -20,7 +20,10 @@ SweepOptions small(int jobs) {
   o.hand_lengths = {0.17, 0.20};
   o.products = {{"cylinder_60", "cylinder", 0.060}, {"prism_75", "prism", 0.075}};
   o.jobs = jobs;
-  o.scene_dir = (fs::temp_directory_path() / ("prehend_sweep_" + std::to_string(jobs))).string();
+  // One folder a test and thread count: ctest runs these tests in parallel.
+  o.scene_dir = (fs::temp_directory_path() / ("prehend_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                              "_" + std::to_string(jobs)))
+                    .string();
   return o;
 }
 
