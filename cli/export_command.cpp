@@ -1,6 +1,7 @@
 // prehend render DIR | prehend export DIR --format glb|fbx|bvh|csv [--naming ...]:
 // again from a saved run (DIR/run.prehend), without simulating.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -20,7 +21,7 @@ Action add_render_command(CLI::App& app) {
   return [=]() -> int {
     if (!o->frames && !o->video) throw InputError("render: say what to render: --frames and/or --video");
     const SavedRun run = load_run(*dir);
-    render_run(run.plan.scene, run.body, run.recording, *o, run.plan.camera, *dir);
+    render_run(run.plan.scene, run.body, make_body_mesh(run.body), run.recording, *o, run.plan.camera, *dir);
     return 0;
   };
 }
@@ -39,8 +40,11 @@ Action add_export_command(CLI::App& app) {
       ->default_str("hanim");
   return [=]() -> int {
     const SavedRun run = load_run(*dir);
+    // The skin only for the formats that carry it.
+    const bool skinned = std::any_of(formats->begin(), formats->end(), [](const std::string& f) { return f == "glb" || f == "fbx"; });
+    const SkinnedMesh skin = skinned ? make_body_mesh(run.body) : SkinnedMesh{};
     for (const std::string& f : *formats) {
-      const auto path = export_run(f, parse_joint_naming(*naming), run.plan.scene, run.body, run.recording, run.plan.name, *dir);
+      const auto path = export_run(f, parse_joint_naming(*naming), run.plan.scene, run.body, skin, run.recording, run.plan.name, *dir);
       std::cout << "  wrote " << path.string() << "\n";
     }
     return 0;

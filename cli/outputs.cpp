@@ -48,8 +48,8 @@ char busier_hand(const Body& body, const Recording& rec) {
   return travel[1] > travel[0] ? 'l' : 'r';
 }
 
-void render_run(const Scene& scene, const Body& body, const Recording& rec, const RenderOptions& o,
-                const std::string& plan_camera, const std::filesystem::path& dir) {
+void render_run(const Scene& scene, const Body& body, const SkinnedMesh& skin, const Recording& rec,
+                const RenderOptions& o, const std::string& plan_camera, const std::filesystem::path& dir) {
   int width = 0, height = 0;
   if (std::sscanf(o.size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
     throw InputError("--size must be WIDTHxHEIGHT, e.g. 1280x720, got '" + o.size + "'");
@@ -57,7 +57,6 @@ void render_run(const Scene& scene, const Body& body, const Recording& rec, cons
   DrawOptions draw;
   draw.camera = parse_camera(!o.camera.empty() ? o.camera : !plan_camera.empty() ? plan_camera : "front");
   draw.hand = busier_hand(body, rec);
-  const SkinnedMesh skin = make_body_mesh(body);
   draw.skin = &skin;
   const std::filesystem::path frames = dir / "frames";
   if (o.frames) std::filesystem::create_directories(frames);
@@ -100,7 +99,8 @@ void render_run(const Scene& scene, const Body& body, const Recording& rec, cons
 }
 
 std::filesystem::path export_run(const std::string& format, JointNaming naming, const Scene& scene, const Body& body,
-                                 const Recording& rec, const std::string& name, const std::filesystem::path& dir) {
+                                 const SkinnedMesh& skin, const Recording& rec, const std::string& name,
+                                 const std::filesystem::path& dir) {
   if (format == "csv") {
     const auto path = dir / "tracks.csv";
     write_tracks_csv(path.string(), body, rec);
@@ -112,7 +112,6 @@ std::filesystem::path export_run(const std::string& format, JointNaming naming, 
     return path;
   }
   if (format != "glb" && format != "fbx") throw InputError("unknown export format '" + format + "' (known: glb, fbx, bvh, csv)");
-  const SkinnedMesh skin = make_body_mesh(body);
   AnimationExport what{body, skin, rec, scene, name, naming};
   const auto path = dir / (format == "glb" ? "animation.glb" : "animation.fbx");
   if (format == "glb") write_glb(path.string(), what);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "prehend/engine/body.h"
+#include "prehend/engine/body_mesh.h"
 #include "prehend/engine/joint_naming.h"
 #include "prehend/engine/recording.h"
 #include "prehend/engine/scene.h"
@@ -30,11 +31,13 @@ void add_render_options(CLI::App& command, RenderOptions& options);
 
 /// PNG frames and/or the MP4, taken on simulation time. `plan_camera` is
 /// the plan's choice, used when the options name none.
-void render_run(const Scene& scene, const Body& body, const Recording& recording, const RenderOptions& options,
-                const std::string& plan_camera, const std::filesystem::path& dir);
+void render_run(const Scene& scene, const Body& body, const SkinnedMesh& skin, const Recording& recording,
+                const RenderOptions& options, const std::string& plan_camera, const std::filesystem::path& dir);
 
 /// One export: "glb", "fbx", "bvh" or "csv"; returns the file written.
+/// (The skin is made once by the caller: it takes a few tenths of a second.)
 std::filesystem::path export_run(const std::string& format, JointNaming naming, const Scene& scene, const Body& body,
-                                 const Recording& recording, const std::string& name, const std::filesystem::path& dir);
+                                 const SkinnedMesh& skin, const Recording& recording, const std::string& name,
+                                 const std::filesystem::path& dir);
 
 }  // namespace prehend::cli

@@ -37,14 +37,15 @@ int run(const RunCommandOptions& o) {
   write_bvh((dir / "animation.bvh").string(), result.body, result.recording);
   write_file_atomically((dir / "report.json").string(), report_json(plan, result));
   save_run(dir.string(), plan, result.body, result.recording);
-  const auto glb = export_run("glb", JointNaming::HAnim, plan.scene, result.body, result.recording, plan.name, dir);
+  const SkinnedMesh skin = make_body_mesh(result.body);
+  const auto glb = export_run("glb", JointNaming::HAnim, plan.scene, result.body, skin, result.recording, plan.name, dir);
   if (!o.render.quiet) {
     std::cout << report_summary(plan, result);
     std::cout << "  wrote " << (dir / "tracks.csv").string() << ", " << (dir / "animation.bvh").string() << ", "
               << glb.string() << ", " << (dir / "report.json").string() << ", " << (dir / "run.prehend").string() << "\n";
     std::cout.flush();
   }
-  if (o.render.frames || o.render.video) render_run(plan.scene, result.body, result.recording, o.render, plan.camera, dir);
+  if (o.render.frames || o.render.video) render_run(plan.scene, result.body, skin, result.recording, o.render, plan.camera, dir);
   return result.success ? 0 : 1;
 }
 

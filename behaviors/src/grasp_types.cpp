@@ -61,7 +61,7 @@ std::vector<std::string> grasp_type_names() {
 
 namespace prehend {
 
-HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant) {
+HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant, double opening) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   auto table = [](const std::array<std::vector<double>, 5>& t) {
     std::vector<double> out;
@@ -78,6 +78,7 @@ HandPostures hand_postures(const Body& body, char side, const GraspType& type, i
       p.closed[i] = v.closed[i] * kDeg;
     }
   }
+  for (std::size_t i = 0; i < p.preshape.size(); ++i) p.preshape[i] += opening * (p.wide[i] - p.preshape[i]);
   if (type.reference != GraspReference::Pinch) return p;
 
   // The thumb's closing path ends on the index tip at the index's closed

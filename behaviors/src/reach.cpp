@@ -29,9 +29,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   }
   // Pre-shape: widest at two thirds of the reach, then the type's pre-shape.
   hand.thumb_variant = plan.thumb_variant;
-  HandPostures postures = hand_postures(body, p_.side, type, plan.thumb_variant);
-  for (std::size_t i = 0; i < postures.preshape.size(); ++i)
-    postures.preshape[i] += plan.opening * (postures.wide[i] - postures.preshape[i]);
+  const HandPostures postures = hand_postures(body, p_.side, type, plan.thumb_variant, plan.opening);
   run(ctx, std::make_unique<MoveJointsProgram>(
                "preshape", detail::finger_dofs(hand),
                std::vector<MoveJointsProgram::Keyframe>{{p_.duration * 2.0 / 3.0, postures.wide},

@@ -144,9 +144,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   std::vector<Variant> variants;
   for (double opening : {0.0, 0.5, 1.0})
     for (int v = 0; v <= static_cast<int>(type.thumb_variants.size()); ++v) {
-      HandPostures p = hand_postures(body, side, type, v);
-      for (std::size_t i = 0; i < p.preshape.size(); ++i) p.preshape[i] += opening * (p.wide[i] - p.preshape[i]);
-      variants.push_back({v, opening, std::move(p)});
+      variants.push_back({v, opening, hand_postures(body, side, type, v, opening)});
     }
   std::vector<double> current;
   for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);

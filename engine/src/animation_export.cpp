@@ -268,19 +268,16 @@ std::unique_ptr<aiScene> build_scene(const AnimationExport& w, bool seconds_as_t
   std::vector<Track> tracks;
   for (JointId j = 0; j < body.joint_count(); ++j)
     if (j == 0 || body.joint_dof_count(j) > 0) tracks.push_back({joint_node[j], j == 0, {}, {}});
-  const std::size_t first_helper = tracks.size();
   for (std::size_t b = 0; b < skin.bones.size(); ++b)
     if (skin.bones[b].twist >= 0) tracks.push_back({bone_node[b], false, {}, {}});
-  const std::size_t first_object = tracks.size();
+  std::vector<std::size_t> moving_objects;  // those with a track of their own, in track order
   for (std::size_t o = 0; o < object_node.size(); ++o) {
     bool moves = false;
     for (const RecordedFrame& f : rec.frames) moves = moves || !f.objects[o].isApprox(rec.frames.front().objects[o], 1e-12);
-    if (moves) tracks.push_back({object_node[o], true, {}, {}});
+    if (!moves) continue;
+    tracks.push_back({object_node[o], true, {}, {}});
+    moving_objects.push_back(o);
   }
-  std::vector<std::size_t> moving_objects;
-  for (std::size_t t = first_object; t < tracks.size(); ++t)
-    for (std::size_t o = 0; o < object_node.size(); ++o)
-      if (tracks[t].node == object_node[o]) moving_objects.push_back(o);
   for (std::size_t i = 0; i < n; ++i) {
     const RecordedFrame& f = rec.frames[i];
     pose_at(f);
@@ -298,7 +295,6 @@ std::unique_ptr<aiScene> build_scene(const AnimationExport& w, bool seconds_as_t
       if (skin.bones[b].twist >= 0) key(tracks[t++], helper_local(b));
     for (std::size_t o : moving_objects) key(tracks[t++], f.objects[o]);
   }
-  (void)first_helper;
   std::vector<aiNodeAnim*> channels;
   for (Track& track : tracks) {
     auto* c = new aiNodeAnim();

@@ -392,6 +392,8 @@ void CollisionWorld::detect() {
       object_contacts_.push_back({held->getUserIndex2(), other->getUserIndex2(), state, point, into.normalized(), depth});
     }
   }
+  // The remembered answers join the narrow phase's (a pair has one or the other).
+  contacts_.insert(contacts_.end(), impl_->remembered.begin(), impl_->remembered.end());
   auto by_pair = [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); };
   std::sort(contacts_.begin(), contacts_.end(), by_pair);
   // Remember what the narrow phase found (or did not) for the pairs it ran.
@@ -411,10 +413,7 @@ void CollisionWorld::detect() {
     if (slot == memo.end()) memo.push_back(m);
     else *slot = m;
   }
-  if (!impl_->remembered.empty()) {
-    contacts_.insert(contacts_.end(), impl_->remembered.begin(), impl_->remembered.end());
-    std::sort(contacts_.begin(), contacts_.end(), by_pair);
-  }
+
   std::sort(object_contacts_.begin(), object_contacts_.end(),
             [](const auto& x, const auto& y) { return std::tie(x.held, x.other) < std::tie(y.held, y.other); });
 

@@ -197,8 +197,13 @@ ImportedRig import_rig(const std::string& path, const BoneNameMap& map) {
     for (unsigned b = 0; b < mesh->mNumBones; ++b) {
       const aiBone* bone = mesh->mBones[b];
       const int joint = by_source.at(bone->mName.C_Str());
-      for (unsigned w = 0; w < bone->mNumWeights; ++w)
-        if (bone->mWeights[w].mWeight > 0.0f) per_vertex[bone->mWeights[w].mVertexId].push_back({bone->mWeights[w].mWeight, joint});
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        const aiVertexWeight& vw = bone->mWeights[w];
+        if (vw.mVertexId >= mesh->mNumVertices)
+          throw InputError(path + ": bone '" + bone->mName.C_Str() + "' weights vertex " + std::to_string(vw.mVertexId) +
+                           " of a mesh with " + std::to_string(mesh->mNumVertices));
+        if (vw.mWeight > 0.0f) per_vertex[vw.mVertexId].push_back({vw.mWeight, joint});
+      }
     }
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       auto& list = per_vertex[v];

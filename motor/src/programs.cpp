@@ -141,13 +141,18 @@ ApproachProgram::ApproachProgram(std::string name, const Body& body, const Chain
       target_(target),
       scratch_(body) {}
 
-void ApproachProgram::start(const MotorContext& ctx) { start_pose_ = ik_.tool_pose(ctx.state, ctx.state.q); }
+void ApproachProgram::start(const MotorContext& ctx) {
+  start_pose_ = ik_.tool_pose(ctx.state, ctx.state.q);
+  scratch_ = ctx.state;
+}
 
+// The sensors are on the arm's subtree: only it is posed again, from its
+// parent's transform this tick.
 bool ApproachProgram::too_deep(const MotorContext& ctx, const Eigen::VectorXd& q) {
   scratch_.q = q;
   scratch_.world_from_body = ctx.state.world_from_body;
   const JointId base = arm_.joints.front();
-  scratch_.world_from_joint = ctx.state.world_from_joint;
+  scratch_.world_from_joint[body_.parent(base)] = ctx.state.world_from_joint[body_.parent(base)];
   update_subtree(body_, base, scratch_);
   ctx.world.query(sensors_, scratch_, query_);
   for (const SensorContact& c : query_)

@@ -1,5 +1,6 @@
 #include "prehend/plans/saved_run.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,8 +48,9 @@ void save_run(const std::string& dir, const Plan& plan, const Body& body, const 
   append(out, recording.frame_time);
   out += "\nframes " + std::to_string(recording.frames.size()) + "\n";
   // One line a frame: time, root pose, DOFs, object poses, deepest penetration.
+  if (!recording.frames.empty())
+    out.reserve(recording.frames.size() * 24 * (9 + body.dof_count() + 7 * recording.frames.front().objects.size()));
   for (const RecordedFrame& f : recording.frames) {
-    out.reserve(out.size() + 24 * (8 + body.dof_count() + 7 * f.objects.size()));
     append(out, f.time);
     append_pose(out, f.world_from_body);
     for (DofId d = 0; d < body.dof_count(); ++d) append(out, f.q[d]);
@@ -90,18 +92,19 @@ SavedRun load_run(const std::string& dir) {
     throw fail("version " + header + " of the run format; this prehend reads version " + std::to_string(kVersion));
   const std::string plan_file = next("plan");
   const std::string human = next("human");
-  auto number = [&](const char* key) {
+  auto number = [&](const char* key, double most) {
     const std::string text = next(key);
     std::istringstream in(text);
     double v = 0.0;
-    if (!(in >> v) || !(v >= 0.0)) throw fail(std::string("'") + key + "' needs a number, got '" + text + "'");
+    if (!(in >> v) || !(v >= 0.0) || v > most)
+      throw fail(std::string("'") + key + "' needs a number from 0 to " + std::to_string(static_cast<long>(most)) + ", got '" + text + "'");
     return v;
   };
-  const int dofs = static_cast<int>(number("dofs"));
+  const int dofs = static_cast<int>(number("dofs", 10000));
   const int dofs_line = line;
-  const std::size_t objects = static_cast<std::size_t>(number("objects"));
-  const double frame_time = number("frame_time");
-  const std::size_t frames = static_cast<std::size_t>(number("frames"));
+  const std::size_t objects = static_cast<std::size_t>(number("objects", 100000));
+  const double frame_time = number("frame_time", 1.0);
+  const std::size_t frames = static_cast<std::size_t>(number("frames", 1e8));
 
   Plan plan = [&] {
     try {
@@ -118,7 +121,7 @@ SavedRun load_run(const std::string& dir) {
                      std::to_string(dofs) + " DOFs and " + std::to_string(objects) + " objects recorded); run it again");
   Recording rec;
   rec.frame_time = frame_time;
-  rec.frames.reserve(frames);
+  rec.frames.reserve(std::min<std::size_t>(frames, 1 << 20));  // a damaged count only reads until the file ends
   for (std::size_t i = 0; i < frames; ++i) {
     std::string text;
     ++line;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "prehend/engine/error.h"
@@ -51,8 +52,7 @@ std::string cell_scene(const SweepCell& c, double friction) {
 }
 
 void run_cell(SweepCell& c, const std::string& grasp_type, const std::string& dir) {
-  const std::string name = c.product.name + "_hand" + fmt("%.0f", c.hand_length * 1000) + ".xml";
-  c.scene_file = (std::filesystem::path(dir) / name).string();
+  const std::string name = std::filesystem::path(c.scene_file).filename().string();
   const std::string plan_xml = "<plan version=\"1\" name=\"sweep\" scene=\"" + name + "\" time_limit=\"6s\">\n"
                                "  <reach object=\"product\" hand=\"right\" type=\"" + grasp_type + "\"/>\n"
                                "  <grasp object=\"product\" hand=\"right\" type=\"" + grasp_type + "\"/>\n"
@@ -108,9 +108,16 @@ std::vector<SweepCell> run_sweep(const SweepOptions& o) {
     }
   }
   std::filesystem::create_directories(o.scene_dir);
-  for (SweepCell& c : cells) {
-    const std::string name = c.product.name + "_hand" + fmt("%.0f", c.hand_length * 1000) + ".xml";
-    write_file_atomically((std::filesystem::path(o.scene_dir) / name).string(), cell_scene(c, o.friction));
+  // One file a cell, named so that no two cells share one (hand lengths and
+  // product sizes closer than the names' digits get the cell's number too).
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    SweepCell& c = cells[i];
+    std::string name = c.product.name + "_hand" + fmt("%.1f", c.hand_length * 1000);
+    if (!names.insert(name).second) name += "_cell" + std::to_string(i);
+    names.insert(name);
+    c.scene_file = (std::filesystem::path(o.scene_dir) / (name + ".xml")).string();
+    write_file_atomically(c.scene_file, cell_scene(c, o.friction));
   }
   // The cells, shared out to the threads one at a time.
   std::atomic<std::size_t> next{0};

@@ -84,6 +84,9 @@ TEST(SavedRun, RefusesWhatItCannotRead) {
   EXPECT_NE(error_of("prehend-run 7\n" + good.substr(good.find('\n') + 1)).find("run.prehend:1: version 7 of the run format"),
             std::string::npos);
   EXPECT_NE(error_of("something else\n").find("run.prehend:1: expected 'prehend-run'"), std::string::npos);
+  std::string huge = good;
+  huge.replace(huge.find("frames "), huge.find('\n', huge.find("frames ")) - huge.find("frames "), "frames 1e30");
+  EXPECT_NE(error_of(huge).find("run.prehend:7: 'frames' needs a number from 0 to 100000000, got '1e30'"), std::string::npos);
   // Cut in the middle of the frames.
   const std::string cut = good.substr(0, good.size() / 2);
   EXPECT_NE(error_of(cut.substr(0, cut.rfind('\n') + 1)).find("frames"), std::string::npos);

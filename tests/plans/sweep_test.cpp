@@ -71,6 +71,17 @@ TEST(Sweep, ThreadsDoNotChangeTheResults) {
   fs::remove_all(small(2).scene_dir);
 }
 
+TEST(Sweep, CellsCloserThanTheirNamesGetFilesOfTheirOwn) {
+  SweepOptions o = small(1);
+  o.hand_lengths = {0.18661, 0.18664};  // the same to 0.1 mm
+  o.products = {{"cylinder_60", "cylinder", 0.060}};
+  const std::vector<SweepCell> cells = run_sweep(o);
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_NE(cells[0].scene_file, cells[1].scene_file);
+  EXPECT_NEAR(load_scene(cells[1].scene_file).find_human("subject")->measurements.hand_length, 0.18664, 1e-6);
+  fs::remove_all(o.scene_dir);
+}
+
 TEST(Sweep, RefusesHandsNoBodyHas) {
   SweepOptions o = small(1);
   o.hand_lengths = {0.30};

@@ -55,7 +55,9 @@ struct HandPostures {
   Eigen::Vector3d pinch_point = Eigen::Vector3d::Zero();
 };
 /// `thumb_variant` 0 uses the tables; k > 0 the type's thumb_variants[k - 1].
-HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant = 0);
+/// `opening` (0..1) opens the pre-shape that far towards wide (for parts
+/// thinner than the pre-shape expects).
+HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant = 0, double opening = 0.0);
 
 /// Throws InputError naming the known types when `name` is unknown.
 const GraspType& find_grasp_type(std::string_view name);
