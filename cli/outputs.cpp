@@ -22,7 +22,7 @@ void add_render_options(CLI::App& c, RenderOptions& o) {
   c.add_flag("--sensors", o.sensors, "Overlay the hands' sensors coloured by contact state, with the contact points and normals");
   c.add_option("--size", o.size, "Frame size WIDTHxHEIGHT")->default_str("960x540");
   c.add_option("--camera", o.camera, "front, side, hand (close-up of the grasping hand) or follow (the hand and the upper body); default: the plan's camera, else front")
-      ->check(CLI::IsMember({"front", "side", "hand", "follow"}));
+      ->check(CLI::IsMember(camera_names()));
   c.add_option("--msaa", o.msaa, "Anti-aliasing samples: 4 (default) or 0 (none, about twice as fast)")
       ->check(CLI::IsMember({0, 4}))
       ->default_str("4");

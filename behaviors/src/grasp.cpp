@@ -26,14 +26,11 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
   fingers_.clear();
   for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
-    // The finger's sensors (hand_sensors.h order): three segments, then the tip.
-    std::vector<std::pair<SensorId, int>> sensors;
-    const SensorId first = hand.first_sensor + 4 * (f - 1);
-    for (int k = 0; k < 3; ++k) sensors.emplace_back(first + k, k);
-    sensors.emplace_back(first + 3, 2);
+    // The finger's sensors with the chain joint each is on (the tip: the last).
+    const std::array<SensorId, 4> ids = detail::finger_sensors(hand, f);
+    const std::vector<std::pair<SensorId, int>> sensors{{ids[0], 0}, {ids[1], 1}, {ids[2], 2}, {ids[3], 2}};
     // This finger's slice of the hand's closed posture.
-    std::size_t first_dof = 0;
-    for (int g = 1; g < f; ++g) first_dof += hand.fingers[g - 1]->dofs.size();
+    const std::size_t first_dof = detail::finger_first_dof(hand, f);
     const std::vector<double> closed(postures.closed.begin() + first_dof,
                                      postures.closed.begin() + first_dof + chain.dofs.size());
     fingers_.emplace_back(f, run(ctx, std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed,
@@ -42,7 +39,7 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
 }
 
 bool GraspBehavior::palm_touches(BehaviorContext& ctx) const {
-  const SensorId palm = ctx.actor.hand(p_.side).first_sensor + 20;
+  const SensorId palm = detail::palm_sensor(ctx.actor.hand(p_.side));
   for (const SensorContact& c : ctx.world.contacts())
     if (c.sensor == palm && c.object == object_) return true;
   return false;
@@ -84,7 +81,7 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
     const Eigen::Vector3d normal = (p_.side == 'l' ? -1.0 : 1.0) * tool.linear().col(0);
     constexpr double kReach = 0.025;  // the palm's clearance and the reach's largest stand-off, and more
     palm_in_ = run(ctx, std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
-                                                          kReach, 0.03, ctx.actor.sensors(hand), hand.first_sensor + 20,
+                                                          kReach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand),
                                                           object_));
     phase_ = Phase::PalmIn;
     return;

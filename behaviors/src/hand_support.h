@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers the behaviours share (internal).
 
+#include <array>
 #include <numbers>
 #include <vector>
 
@@ -17,5 +18,21 @@ inline std::vector<DofId> finger_dofs(const Hand& hand) {
     for (DofId d : f->dofs) dofs.push_back(d);
   return dofs;
 }
+
+/// Where finger f's DOFs start in finger_dofs(hand) (f: 1 thumb .. 5 little).
+inline std::size_t finger_first_dof(const Hand& hand, int f) {
+  std::size_t first = 0;
+  for (int g = 1; g < f; ++g) first += hand.fingers[g - 1]->dofs.size();
+  return first;
+}
+
+/// Finger f's sensors, hand_sensors.h order: its three segments, then the tip.
+inline std::array<SensorId, 4> finger_sensors(const Hand& hand, int f) {
+  const SensorId first = hand.first_sensor + 4 * (f - 1);
+  return {first, first + 1, first + 2, first + 3};
+}
+
+/// The palm's sensor (the hand's last).
+inline SensorId palm_sensor(const Hand& hand) { return hand.first_sensor + 20; }
 
 }  // namespace prehend::detail

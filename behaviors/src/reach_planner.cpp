@@ -63,13 +63,13 @@ class ClearanceCheck {
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = preshape[k];
     int reached_fingers = 0, other_fingers = 0;
     bool thumb = false;
-    std::vector<SensorId> finger_sensors(4);
+    forward_kinematics(*ctx_.actor.body, scratch_);
     for (int f : type.active_fingers) {
       if (f != 1) ++other_fingers;
-      std::size_t first = 0;
-      for (int g = 1; g < f; ++g) first += hand_.fingers[g - 1]->dofs.size();
+      const std::size_t first = detail::finger_first_dof(hand_, f);
       const std::size_t count = hand_.fingers[f - 1]->dofs.size();
-      for (int k = 0; k < 4; ++k) finger_sensors[k] = sensors_[4 * (f - 1) + k];
+      const std::array<SensorId, 4> finger_sensors = detail::finger_sensors(hand_, f);
+      const JointId base = hand_.fingers[f - 1]->joints.front();
       bool reached = false, stopped = false;
       constexpr int kSteps = 12;
       for (int step = 1; step <= kSteps && !reached && !stopped; ++step) {
@@ -77,7 +77,7 @@ class ClearanceCheck {
         for (std::size_t i = first; i < first + count; ++i)
           scratch_.q[fingers_[i]] = preshape[i] + t * (closed[i] - preshape[i]);
         ctx_.actor.body->constrain(scratch_.q);  // the next step sets this finger's values anew
-        forward_kinematics(*ctx_.actor.body, scratch_);
+        update_subtree(*ctx_.actor.body, base, scratch_);  // only this finger moved
         ctx_.world.query(finger_sensors, scratch_, contacts_);
         for (const SensorContact& c : contacts_) {
           if (c.object == target_) reached = true;
@@ -85,14 +85,15 @@ class ClearanceCheck {
         }
       }
       for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
+      update_subtree(*ctx_.actor.body, base, scratch_);
       if (reached && f == 1) thumb = true;
       else if (reached) ++reached_fingers;
     }
     if (type.reference == GraspReference::Pinch) return thumb && reached_fingers >= 1;
     bool palm = false;
     if (type.palm) {
-      forward_kinematics(*ctx_.actor.body, scratch_);
-      ctx_.world.query(std::span<const SensorId>(&sensors_.back(), 1), scratch_, contacts_);
+      const SensorId palm_id = detail::palm_sensor(hand_);
+      ctx_.world.query(std::span<const SensorId>(&palm_id, 1), scratch_, contacts_);
       for (const SensorContact& c : contacts_) palm = palm || c.object == target_;
     }
     return (thumb || palm) && reached_fingers == other_fingers;

@@ -120,11 +120,15 @@ void add_primitive(DrawList& list, const Primitive& p, const Eigen::Isometry3d& 
 
 }  // namespace
 
+const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names{"front", "side", "hand", "follow"};
+  return names;
+}
+
 CameraPreset parse_camera(std::string_view name) {
-  if (name == "front") return CameraPreset::Front;
-  if (name == "side") return CameraPreset::Side;
-  if (name == "hand") return CameraPreset::Hand;
-  if (name == "follow") return CameraPreset::Follow;
+  const auto& names = camera_names();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<CameraPreset>(k);
   throw InputError("unknown camera '" + std::string(name) + "' (known: front, side, hand, follow)");
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/engine/draw_list.h"
 #include "prehend/plans/plan.h"
 #include "prehend/plans/scene_file.h"
 #include "xml_reader.h"
@@ -56,15 +57,6 @@ std::string known_elements() {
   return list;
 }
 
-}  // namespace
-
-const std::vector<std::string>& camera_names() {
-  static const std::vector<std::string> names{"front", "side", "hand", "follow"};
-  return names;
-}
-
-namespace {
-
 class PlanParser {
  public:
   PlanParser(std::string file, std::string base_dir) : r_(std::move(file)), base_dir_(std::move(base_dir)) {}
@@ -79,9 +71,11 @@ class PlanParser {
     plan.name = r_.text(*root, "name").value_or("");
     plan.time_limit = r_.positive(*root, "time_limit", Quantity::Duration).value_or(60.0);
     if (auto camera = r_.text(*root, "camera")) {
-      const auto& known = camera_names();
-      if (std::find(known.begin(), known.end(), *camera) == known.end())
+      try {
+        (void)parse_camera(*camera);
+      } catch (const InputError&) {
         r_.fail(*root, "camera must be one of front, side, hand, follow; got '" + *camera + "'");
+      }
       plan.camera = *camera;
     }
     const std::string scene_file = r_.required_text(*root, "scene");

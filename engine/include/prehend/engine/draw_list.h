@@ -8,6 +8,8 @@
 
 #include <memory>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "prehend/engine/body.h"
@@ -43,6 +45,8 @@ struct Camera {
 enum class CameraPreset { Front, Side, Hand, Follow };
 /// "front", "side", "hand", "follow"; throws InputError otherwise.
 CameraPreset parse_camera(std::string_view name);
+/// The names parse_camera() takes, in CameraPreset order.
+const std::vector<std::string>& camera_names();
 
 struct DrawOptions {
   /// Overlay the hands' sensor spheres coloured by contact state (grey: free,

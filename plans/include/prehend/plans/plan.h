@@ -67,7 +67,7 @@ struct Plan {
   std::string human;        ///< the scene's human who carries the plan out
   double time_limit = 60.0;  ///< s
   double dt = 1.0 / 120.0;   ///< s
-  std::string camera;        ///< the plan's choice of camera for rendering (camera_names()); empty: front
+  std::string camera;        ///< the plan's choice of camera for rendering (draw_list.h camera_names()); empty: front
   PlanNode root;             ///< a sequence holding the plan's top-level nodes
 };
 
@@ -77,9 +77,6 @@ struct Plan {
 /// positive). Throws InputError "file:line: problem".
 Plan load_plan(const std::string& path);
 Plan parse_plan(std::string_view xml, const std::string& file, const std::string& base_dir);
-
-/// The camera presets a plan or the command line can choose (draw_list.h).
-const std::vector<std::string>& camera_names();
 
 /// The XML schema of the plan language, generated from the registry.
 std::string plan_schema();
