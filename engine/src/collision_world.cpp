@@ -157,6 +157,40 @@ struct CollisionWorld::Impl {
     Eigen::Vector3d point, normal;  // object frame
     double depth;
   };
+  // One sensor's memos, one per object it has met.
+  struct PairMemos {
+    std::vector<PairMemo> pairs;
+    /// The memo of `object` when the centre (object frame) has not moved by more than 1 nm.
+    const PairMemo* find(int object, const Eigen::Vector3d& centre) const {
+      for (const PairMemo& m : pairs)
+        if (m.object == object) return (m.centre - centre).squaredNorm() <= 1e-18 ? &m : nullptr;
+      return nullptr;
+    }
+    /// Its answer again, carried to where the object is now (nothing when it did not touch).
+    static void recall(const PairMemo& m, SensorId sensor, const btTransform& object_pose, double tolerance,
+                       std::vector<SensorContact>& out) {
+      if (!m.touching) return;
+      const Eigen::Isometry3d pose = eig(object_pose);
+      const ContactState state = m.depth > tolerance ? ContactState::Collide : ContactState::Contact;
+      out.push_back({sensor, m.object, state, pose * m.point, pose.linear() * m.normal, m.depth});
+    }
+    /// Keeps what the narrow phase found (`contact`, or nothing) for `object`.
+    void remember(int object, const Eigen::Vector3d& centre, const SensorContact* contact, const btTransform& object_pose) {
+      PairMemo m{object, centre, contact != nullptr, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
+      if (contact) {
+        const Eigen::Isometry3d object_from_world = eig(object_pose).inverse();
+        m.point = object_from_world * contact->point;
+        m.normal = object_from_world.linear() * contact->normal;
+        m.depth = contact->depth;
+      }
+      for (PairMemo& e : pairs)
+        if (e.object == object) {
+          e = m;
+          return;
+        }
+      pairs.push_back(m);
+    }
+  };
   struct Pending {
     int sensor, object;
     Eigen::Vector3d centre;
@@ -175,12 +209,12 @@ struct CollisionWorld::Impl {
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
   std::vector<std::unique_ptr<Body>> objects;
   std::vector<std::unique_ptr<Sensor>> sensors;
-  std::vector<std::vector<PairMemo>> memo;        // per sensor, for detect()
-  std::vector<std::vector<PairMemo>> query_memo;  // per sensor, for query()
+  std::vector<PairMemos> memo;        // per sensor, for detect()
+  std::vector<PairMemos> query_memo;  // per sensor, for query()
   std::vector<btCollisionObject*> overlapping;    // query() scratch
   std::vector<SensorContact> remembered;    // this pass: pairs answered from the memo
   std::vector<Pending> computed;            // this pass: pairs sent to the narrow phase
-  double tolerance = 0.0;
+  double tolerance = 0.0;                   // the world's, for the near callback
 };
 
 void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info) {
@@ -191,13 +225,8 @@ void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionD
   if (b->getUserIndex() == kRoleSensor && a->getUserIndex() == kRoleObject) {
     const int sensor = b->getUserIndex2(), object = a->getUserIndex2();
     const Eigen::Vector3d centre = eig(a->getWorldTransform().invXform(b->getWorldTransform().getOrigin()));
-    for (const PairMemo& m : impl.memo[sensor]) {
-      if (m.object != object || (m.centre - centre).squaredNorm() > 1e-18) continue;
-      if (m.touching) {
-        const Eigen::Isometry3d pose = eig(a->getWorldTransform());
-        const ContactState state = m.depth > impl.tolerance ? ContactState::Collide : ContactState::Contact;
-        impl.remembered.push_back({sensor, object, state, pose * m.point, pose.linear() * m.normal, m.depth});
-      }
+    if (const PairMemo* m = impl.memo[sensor].find(object, centre)) {
+      PairMemos::recall(*m, sensor, a->getWorldTransform(), impl.tolerance, impl.remembered);
       return;
     }
     impl.computed.push_back({sensor, object, centre});
@@ -401,17 +430,8 @@ void CollisionWorld::detect() {
     const SensorContact key{p.sensor, p.object, ContactState::NotCollide, {}, {}, 0.0};
     const auto found = std::lower_bound(contacts_.begin(), contacts_.end(), key, by_pair);
     const bool touching = found != contacts_.end() && found->sensor == p.sensor && found->object == p.object;
-    Impl::PairMemo m{p.object, p.centre, touching, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
-    if (touching) {
-      const Eigen::Isometry3d object_from_world = object_pose(p.object).inverse();
-      m.point = object_from_world * found->point;
-      m.normal = object_from_world.linear() * found->normal;
-      m.depth = found->depth;
-    }
-    std::vector<Impl::PairMemo>& memo = impl_->memo[p.sensor];
-    const auto slot = std::find_if(memo.begin(), memo.end(), [&](const Impl::PairMemo& e) { return e.object == p.object; });
-    if (slot == memo.end()) memo.push_back(m);
-    else *slot = m;
+    impl_->memo[p.sensor].remember(p.object, p.centre, touching ? &*found : nullptr,
+                                   impl_->objects[p.object]->exact.getWorldTransform());
   }
 
   std::sort(object_contacts_.begin(), object_contacts_.end(),
@@ -507,17 +527,12 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
     SensorOverlaps overlaps;
     overlaps.out = &impl_->overlapping;
     impl_->broadphase.aabbTest(lo, hi, overlaps);
-    std::vector<Impl::PairMemo>& memo = impl_->query_memo[id];
+    Impl::PairMemos& memo = impl_->query_memo[id];
     for (btCollisionObject* other : impl_->overlapping) {
       const int oid = other->getUserIndex2();
       const Eigen::Vector3d centre = eig(other->getWorldTransform().invXform(t.getOrigin()));
-      auto slot = std::find_if(memo.begin(), memo.end(), [&](const Impl::PairMemo& m) { return m.object == oid; });
-      if (slot != memo.end() && (slot->centre - centre).squaredNorm() <= 1e-18) {
-        if (slot->touching) {
-          const Eigen::Isometry3d pose = eig(other->getWorldTransform());
-          const ContactState st = slot->depth > tolerance_ ? ContactState::Collide : ContactState::Contact;
-          out.push_back({id, oid, st, pose * slot->point, pose.linear() * slot->normal, slot->depth});
-        }
+      if (const Impl::PairMemo* m = memo.find(oid, centre)) {
+        Impl::PairMemos::recall(*m, id, other->getWorldTransform(), tolerance_, out);
         continue;
       }
       DeepestPerObject callback;
@@ -529,15 +544,7 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
       callback.out = &out;
       callback.first = out.size();
       impl_->world.contactPairTest(&object, other, callback);
-      Impl::PairMemo m{oid, centre, out.size() > callback.first, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0};
-      if (m.touching) {
-        const Eigen::Isometry3d object_from_world = eig(other->getWorldTransform()).inverse();
-        m.point = object_from_world * out.back().point;
-        m.normal = object_from_world.linear() * out.back().normal;
-        m.depth = out.back().depth;
-      }
-      if (slot == memo.end()) memo.push_back(m);
-      else *slot = m;
+      memo.remember(oid, centre, out.size() > callback.first ? &out.back() : nullptr, other->getWorldTransform());
     }
     object.setWorldTransform(saved);
   }
