@@ -212,32 +212,33 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       // (the thenar against a thin handle), the palm stands off a little.
       int variant = -1;
       bool clear_somewhere = false;
+      const int thumbs = static_cast<int>(type.thumb_variants.size()) + 1;
+      const int openings = static_cast<int>(variants.size()) / thumbs;
       for (double standoff : {0.0, 0.01, 0.02}) {
-        bool only_target = false;
-        if (standoff > 0.0) {
-          Eigen::Isometry3d away = c.world_from_tool;
-          away.translation() -= standoff * c.approach;
-          if (!ik.solve(state, away, q, start).converged()) break;
-        }
-        // Variants come by opening, each with every thumb placement: a wider
-        // opening is tried only when the part itself was in the way.
-        const int thumbs = static_cast<int>(type.thumb_variants.size()) + 1;
-        bool target_in_way = false;
-        for (int v = 0; v < static_cast<int>(variants.size()) && variant < 0; ++v) {
-          if (v % thumbs == 0 && v > 0 && !target_in_way) break;
-          if (v % thumbs == 0) target_in_way = false;
-          const auto b = check.blocker(q, variants[v].postures.preshape);
-          only_target = only_target || b == ClearanceCheck::Blocker::Target;
-          target_in_way = target_in_way || b == ClearanceCheck::Blocker::Target;
-          if (b != ClearanceCheck::Blocker::None) continue;
-          clear_somewhere = true;
-          if (check.closes_on_target(q, variants[v].postures.preshape, variants[v].postures.closed, type)) {
-            variant = v;
-            c.standoff = standoff;
-            c.world_from_tool.translation() -= standoff * c.approach;
+        Eigen::Isometry3d away = c.world_from_tool;
+        away.translation() -= standoff * c.approach;
+        if (standoff > 0.0 && !ik.solve(state, away, q, start).converged()) break;
+        // Each opening with every thumb placement; a wider opening only when
+        // the part itself was in the way of the last one.
+        bool part_in_way = false;  // at this stand-off, by any variant
+        for (int o = 0; o < openings && variant < 0; ++o) {
+          bool part_in_way_here = false;
+          for (int t = 0; t < thumbs && variant < 0; ++t) {
+            const Variant& v = variants[o * thumbs + t];
+            const auto b = check.blocker(q, v.postures.preshape);
+            part_in_way_here = part_in_way_here || b == ClearanceCheck::Blocker::Target;
+            if (b != ClearanceCheck::Blocker::None) continue;
+            clear_somewhere = true;
+            if (check.closes_on_target(q, v.postures.preshape, v.postures.closed, type)) {
+              variant = o * thumbs + t;
+              c.standoff = standoff;
+              c.world_from_tool = away;
+            }
           }
+          part_in_way = part_in_way || part_in_way_here;
+          if (!part_in_way_here) break;
         }
-        if (variant >= 0 || !only_target) break;
+        if (variant >= 0 || !part_in_way) break;
       }
       if (variant < 0) {
         ++(clear_somewhere ? blocked_closing : blocked_at);
