@@ -79,9 +79,11 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
     const Eigen::Isometry3d wrist_from_tool = palm_frame(body, p_.side);
     const Eigen::Isometry3d tool = ctx.actor.state->world_from_joint[hand.arm->tip] * wrist_from_tool;
     const Eigen::Vector3d normal = (p_.side == 'l' ? -1.0 : 1.0) * tool.linear().col(0);
-    constexpr double kReach = 0.025;  // the palm's clearance and the reach's largest stand-off, and more
+    // The gap the reach left, and 5 mm more (a part that is not where its
+    // primitive says, a mesh a little inside it).
+    const double reach = hand.palm_gap + 0.005;
     palm_in_ = run(ctx, std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
-                                                          kReach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand),
+                                                          reach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand),
                                                           object_));
     phase_ = Phase::PalmIn;
     return;

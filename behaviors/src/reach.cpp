@@ -29,6 +29,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   }
   // Pre-shape: widest at two thirds of the reach, then the type's pre-shape.
   hand.thumb_variant = plan.thumb_variant;
+  hand.palm_gap = type.palm_clearance + target_.standoff;
   const HandPostures postures = hand_postures(body, p_.side, type, plan.thumb_variant, plan.opening);
   run(ctx, std::make_unique<MoveJointsProgram>(
                "preshape", detail::finger_dofs(hand),

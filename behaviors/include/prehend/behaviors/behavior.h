@@ -56,6 +56,7 @@ struct Hand {
   ProgramId hold = -1;                    ///< keeps the fingers closed while holding
   std::string held_part, grasp_type;
   int thumb_variant = 0;                  ///< how the last reach pre-shaped the thumb (grasp_types.h)
+  double palm_gap = 0.025;                ///< m the last reach left between palm and part (clearance and stand-off)
 };
 
 /// A virtual human as the behaviours see it.
