@@ -126,6 +126,27 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
 
 // ------------------------------------------------------------------ Approach
 
+namespace {
+
+// The motor programs' look-ahead (paper 001 §4.3's dichotomy checks a step
+// before taking it): with scratch.q set to the step's posture, pose the
+// subtree at `base` from its parent's transform this tick (the sensors are
+// all on it) and ask whether any of `sensors` would be deeper than the
+// tolerance.
+bool any_too_deep(const MotorContext& ctx, JointId base, std::span<const SensorId> sensors, BodyState& scratch,
+                  std::vector<SensorContact>& query) {
+  scratch.world_from_body = ctx.state.world_from_body;
+  const JointId parent = ctx.body.parent(base);
+  scratch.world_from_joint[parent] = ctx.state.world_from_joint[parent];
+  update_subtree(ctx.body, base, scratch);
+  ctx.world.query(sensors, scratch, query);
+  for (const SensorContact& c : query)
+    if (c.state == ContactState::Collide) return true;
+  return false;
+}
+
+}  // namespace
+
 ApproachProgram::ApproachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
                                  const Eigen::Vector3d& direction, double distance, double speed,
                                  std::vector<SensorId> sensors, SensorId stop_sensor, ObjectId target, int priority)
@@ -146,18 +167,9 @@ void ApproachProgram::start(const MotorContext& ctx) {
   scratch_ = ctx.state;
 }
 
-// The sensors are on the arm's subtree: only it is posed again, from its
-// parent's transform this tick.
 bool ApproachProgram::too_deep(const MotorContext& ctx, const Eigen::VectorXd& q) {
   scratch_.q = q;
-  scratch_.world_from_body = ctx.state.world_from_body;
-  const JointId base = arm_.joints.front();
-  scratch_.world_from_joint[body_.parent(base)] = ctx.state.world_from_joint[body_.parent(base)];
-  update_subtree(body_, base, scratch_);
-  ctx.world.query(sensors_, scratch_, query_);
-  for (const SensorContact& c : query_)
-    if (c.state == ContactState::Collide) return true;
-  return false;
+  return any_too_deep(ctx, arm_.joints.front(), sensors_, scratch_, query_);
 }
 
 void ApproachProgram::update(const MotorContext& ctx, std::span<double> targets) {
@@ -220,16 +232,9 @@ void CloseFingerProgram::pose_at(const std::vector<double>& c, std::span<double>
 
 bool CloseFingerProgram::collides(const MotorContext& ctx, std::span<const double> values) {
   scratch_.q = ctx.state.q;
-  scratch_.world_from_body = ctx.state.world_from_body;
   for (std::size_t i = 0; i < dofs_.size(); ++i) scratch_.q[dofs_[i]] = values[i];
   body_.constrain(scratch_.q);
-  const JointId base = finger_.joints.front();
-  scratch_.world_from_joint[body_.parent(base)] = ctx.state.world_from_joint[body_.parent(base)];
-  update_subtree(body_, base, scratch_);
-  ctx.world.query(sensor_ids_, scratch_, query_);
-  for (const SensorContact& c : query_)
-    if (c.state == ContactState::Collide) return true;
-  return false;
+  return any_too_deep(ctx, finger_.joints.front(), sensor_ids_, scratch_, query_);
 }
 
 void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targets) {
