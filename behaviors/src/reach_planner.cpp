@@ -152,6 +152,14 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
   IkOptions start;
   start.max_attempts = 3;
+  // A candidate pose is first tried from the current posture alone: of the
+  // example plans' ~1,000 candidate solves, none that failed from there was
+  // reached by the restarts, and the failures are most of the planner's
+  // time. Only when no candidate works are the failed ones tried again with
+  // restarts (the comfortable posture and a fixed one).
+  IkOptions first_try = start;
+  first_try.max_attempts = 1;
+  std::vector<char> ik_failed;
   IkOptions track;
   track.max_attempts = 1;
 
@@ -186,15 +194,18 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     leaned_states.push_back(std::move(state));
   }
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  {
+  ik_failed.assign(candidates.size(), 0);
+  for (int pass = 0; pass < 2 && path.empty(); ++pass) {
     for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
+      if (pass == 1 && !ik_failed[i]) continue;
       GraspTarget c = poses[candidates[i].pose];
       c.cost = candidates[i].cost;
       const BodyState& state = leaned_states[candidates[i].lean];
       const double lean = kLeans[candidates[i].lean];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
       Eigen::VectorXd q = state.q;
-      const IkResult at = ik.solve(state, c.world_from_tool, q, start);
+      const IkResult at = ik.solve(state, c.world_from_tool, q, pass == 0 ? first_try : start);
+      ik_failed[i] = !at.converged();
       if (!at.converged()) {
         const double residual = at.position_error + 0.1 * at.orientation_error;
         if (residual < best_residual) {

@@ -38,6 +38,7 @@ namespace {
 enum Group : int { kObject = 1, kSensor = 2, kHeldProxy = 4, kHeldExact = 8 };
 enum Role : int { kRoleObject = 1, kRoleSensor = 2, kRoleProxy = 3 };
 constexpr btScalar kShapeMargin = btScalar(0.0005);
+constexpr btScalar kBoundsMargin = btScalar(0.001);  // broadphase boxes: the shape's, this much larger
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
 Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -203,10 +204,35 @@ struct CollisionWorld::Impl {
     static void near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info);
   };
 
-  btDefaultCollisionConfiguration configuration;
+  // Bullet's default pools hold 4,096 manifolds and algorithms (about 5 MB,
+  // every page touched when the world is made, a third of a short run's
+  // set-up); a few hundred sensor-object pairs are what a scene has, and the
+  // pools grow from the heap beyond that.
+  static btDefaultCollisionConstructionInfo pool_sizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 256;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+    return info;
+  }
+  btDefaultCollisionConfiguration configuration{pool_sizes()};
   Dispatcher dispatcher{&configuration, this};
   btDbvtBroadphase broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+  // Bounds are refreshed here, for what moved, instead of Bullet's pass over
+  // every active object, which also grows each box by its 2 cm contact
+  // breaking threshold: a sensor 2 cm from an object would meet it in the
+  // narrow phase every tick, though only touching points (distance <= 0)
+  // are kept.
+  struct World : btCollisionWorld {
+    using btCollisionWorld::btCollisionWorld;
+    void updateAabbs() override {}
+  };
+  World world{&dispatcher, &broadphase, &configuration};
+  void refresh_bounds(btCollisionObject& object) {
+    btVector3 lo, hi;
+    object.getCollisionShape()->getAabb(object.getWorldTransform(), lo, hi);
+    const btVector3 margin(kBoundsMargin, kBoundsMargin, kBoundsMargin);
+    broadphase.setAabb(object.getBroadphaseHandle(), lo - margin, hi + margin, &dispatcher);
+  }
   std::vector<std::unique_ptr<Body>> objects;
   std::vector<std::unique_ptr<Sensor>> sensors;
   std::vector<PairMemos> memo;        // per sensor, for detect()
@@ -236,7 +262,6 @@ void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionD
 
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()), tolerance_(scene.tolerance) {
   impl_->tolerance = tolerance_;
-  impl_->world.setForceUpdateAllAabbs(false);  // static objects keep their bounds
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     auto body = std::make_unique<Impl::Body>();
@@ -260,6 +285,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     body->proxy.setUserIndex(kRoleProxy);
     body->proxy.setUserIndex2(static_cast<int>(i));
     impl_->world.addCollisionObject(&body->exact, kObject, kSensor | kHeldProxy);
+    impl_->refresh_bounds(body->exact);
     impl_->objects.push_back(std::move(body));
   }
   attachments_.resize(scene.objects.size());
@@ -304,6 +330,7 @@ SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs)
     s->object.setUserIndex(kRoleSensor);
     s->object.setUserIndex2(sensor_count());
     impl_->world.addCollisionObject(&s->object, kSensor, kObject | kHeldExact);
+    impl_->refresh_bounds(s->object);
     impl_->sensors.push_back(std::move(s));
     impl_->memo.emplace_back();
     impl_->query_memo.emplace_back();
@@ -323,9 +350,13 @@ void CollisionWorld::update_human(int human, const BodyState& state) {
   for (std::size_t i = 0; i < sensors_.size(); ++i) {
     if (sensors_[i].human != human) continue;
     const SensorDef& d = sensors_[i].def;
+    const btVector3 centre = bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point));
+    btCollisionObject& object = impl_->sensors[i]->object;
+    if (object.getWorldTransform().getOrigin() == centre) continue;  // this sensor's segment did not move
     btTransform t = btTransform::getIdentity();
-    t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
-    impl_->sensors[i]->object.setWorldTransform(t);
+    t.setOrigin(centre);
+    object.setWorldTransform(t);
+    impl_->refresh_bounds(object);
   }
   for (std::size_t i = 0; i < attachments_.size(); ++i) {
     const Attachment& a = attachments_[i];
@@ -333,7 +364,8 @@ void CollisionWorld::update_human(int human, const BodyState& state) {
     const btTransform t = bt(state.world_from_joint[a.joint] * a.joint_from_object);
     impl_->objects[i]->exact.setWorldTransform(t);
     impl_->objects[i]->proxy.setWorldTransform(t);
-    impl_->world.updateSingleAabb(&impl_->objects[i]->exact);
+    impl_->refresh_bounds(impl_->objects[i]->exact);
+    impl_->refresh_bounds(impl_->objects[i]->proxy);
   }
 }
 
@@ -350,6 +382,8 @@ void CollisionWorld::attach(ObjectId object, int human, JointId joint, const Bod
   b.proxy.setWorldTransform(b.exact.getWorldTransform());
   b.proxy.setActivationState(DISABLE_DEACTIVATION);
   impl_->world.addCollisionObject(&b.proxy, kHeldProxy, kObject);
+  impl_->refresh_bounds(b.exact);
+  impl_->refresh_bounds(b.proxy);
 }
 
 void CollisionWorld::detach(ObjectId object) {
@@ -361,6 +395,7 @@ void CollisionWorld::detach(ObjectId object) {
   b.exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
   b.exact.setActivationState(ISLAND_SLEEPING);
   impl_->world.addCollisionObject(&b.exact, kObject, kSensor | kHeldProxy);
+  impl_->refresh_bounds(b.exact);
   a = Attachment{};
 }
 
@@ -368,7 +403,7 @@ void CollisionWorld::set_object_pose(ObjectId object, const Eigen::Isometry3d& p
   if (attachments_.at(object).active) throw InputError("object '" + object_name(object) + "' is held; detach it first");
   Impl::Body& b = *impl_->objects[object];
   b.exact.setWorldTransform(bt(pose));
-  impl_->world.updateSingleAabb(&b.exact);
+  impl_->refresh_bounds(b.exact);
 }
 
 bool CollisionWorld::is_attached(ObjectId object) const { return attachments_.at(object).active; }
@@ -514,6 +549,23 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
   // look-ahead moves only its distal segments, a hand's thumb placements
   // leave the other fingers where they were.
   out.clear();
+  if (ids.empty()) return;
+  // One broadphase test for the box around all the spheres first: a hand in
+  // the air (most of a reach's path samples) meets nothing, and that costs
+  // one test instead of one per sensor.
+  btVector3 all_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), all_hi = -all_lo;
+  for (SensorId id : ids) {
+    const SensorDef& d = sensors_.at(id).def;
+    const btVector3 centre = bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point));
+    const btScalar r = btScalar(d.radius);
+    all_lo.setMin(centre - btVector3(r, r, r));
+    all_hi.setMax(centre + btVector3(r, r, r));
+  }
+  impl_->overlapping.clear();
+  SensorOverlaps near_any;
+  near_any.out = &impl_->overlapping;
+  impl_->broadphase.aabbTest(all_lo, all_hi, near_any);
+  if (impl_->overlapping.empty()) return;
   for (SensorId id : ids) {
     btCollisionObject& object = impl_->sensors.at(id)->object;
     const SensorDef& d = sensors_[id].def;

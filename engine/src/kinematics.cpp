@@ -6,7 +6,11 @@ namespace prehend {
 
 BodyState::BodyState(const Body& body)
     : q(Eigen::VectorXd::Zero(body.dof_count())),
-      world_from_joint(body.joint_count(), Eigen::Isometry3d::Identity()) {}
+      world_from_joint(body.joint_count(), Eigen::Isometry3d::Identity()),
+      parent_from_joint_cache(body.joint_count()),
+      q_of_cache(Eigen::VectorXd::Zero(body.dof_count())) {
+  for (JointId j = 0; j < body.joint_count(); ++j) parent_from_joint_cache[j] = parent_from_joint(body, j, q.data() + body.first_dof(j));
+}
 
 Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q_joint) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -14,7 +18,7 @@ Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q
   const DofId first = body.first_dof(j);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   for (int k = 0; k < body.joint_dof_count(j); ++k)
-    r = r * Eigen::AngleAxisd(q_joint[k], body.dof_axis(first + k)).toRotationMatrix();
+    if (q_joint[k] != 0.0) r = r * Eigen::AngleAxisd(q_joint[k], body.dof_axis(first + k)).toRotationMatrix();
   t.linear() = r;
   return t;
 }
@@ -22,7 +26,15 @@ Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q
 namespace {
 
 inline void update_joint(const Body& body, JointId j, BodyState& state) {
-  const Eigen::Isometry3d local = parent_from_joint(body, j, state.q.data() + body.first_dof(j));
+  const DofId first = body.first_dof(j);
+  const int count = body.joint_dof_count(j);
+  bool same = true;
+  for (int k = 0; k < count; ++k) same = same && state.q[first + k] == state.q_of_cache[first + k];
+  if (!same) {
+    state.parent_from_joint_cache[j] = parent_from_joint(body, j, state.q.data() + first);
+    for (int k = 0; k < count; ++k) state.q_of_cache[first + k] = state.q[first + k];
+  }
+  const Eigen::Isometry3d& local = state.parent_from_joint_cache[j];
   const JointId p = body.parent(j);
   state.world_from_joint[j] = (p == kNoParent ? state.world_from_body : state.world_from_joint[p]) * local;
 }

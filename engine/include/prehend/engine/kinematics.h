@@ -20,6 +20,13 @@ struct BodyState {
   Eigen::VectorXd q;                                   ///< DOF values (rad), Body DOF order
   Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();  ///< where the human stands (m)
   std::vector<Eigen::Isometry3d> world_from_joint;     ///< per joint, valid after forward kinematics
+
+  /// Each joint's parent_from_joint and the DOF values it was made from: a
+  /// joint whose values did not change since the last pass keeps its local
+  /// transform, so a pass over a body where only an arm moves costs the
+  /// compositions, not 77 rotations (a cache keyed on q: always consistent).
+  std::vector<Eigen::Isometry3d> parent_from_joint_cache;
+  Eigen::VectorXd q_of_cache;
 };
 
 /// parent_from_joint for joint j given that joint's DOF values q_joint
