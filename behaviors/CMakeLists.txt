@@ -1,8 +1,21 @@
+find_package(tinyxml2 REQUIRED)
+
+# The grasp taxonomy is data (assets/grasps/taxonomy.xml), compiled in so the
+# program needs no installed files; editing it re-runs CMake.
+set(PREHEND_TAXONOMY_FILE ${PROJECT_SOURCE_DIR}/assets/grasps/taxonomy.xml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PREHEND_TAXONOMY_FILE})
+file(READ ${PREHEND_TAXONOMY_FILE} PREHEND_TAXONOMY_XML)
+configure_file(src/taxonomy_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/taxonomy_data.cpp @ONLY)
+
 add_library(prehend_behaviors
+  ${CMAKE_CURRENT_BINARY_DIR}/taxonomy_data.cpp
+  src/grasp_taxonomy.cpp
   src/outcome.cpp
   src/behavior.cpp
   src/grasp_types.cpp
+  src/grasp_choice.cpp
   src/grasp_frames.cpp
+  src/box_faces.cpp
   src/reach.cpp
   src/reach_planner.cpp
   src/grasp.cpp
@@ -10,4 +23,4 @@ add_library(prehend_behaviors
 )
 add_library(prehend::behaviors ALIAS prehend_behaviors)
 target_include_directories(prehend_behaviors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_behaviors PUBLIC prehend::motor)
+target_link_libraries(prehend_behaviors PUBLIC prehend::motor PRIVATE tinyxml2::tinyxml2)

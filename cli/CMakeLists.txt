@@ -8,6 +8,7 @@ add_executable(prehend
   scene_command.cpp
   export_command.cpp
   sweep_command.cpp
+  taxonomy_command.cpp
   outputs.cpp
   plan_command.cpp
   evaluate_command.cpp

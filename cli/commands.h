@@ -22,5 +22,7 @@ Action add_render_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
 /// sweep: hand sizes x products.
 Action add_sweep_command(CLI::App& app);
+/// taxonomy: the grasp types.
+Action add_taxonomy_command(CLI::App& app);
 
 }  // namespace prehend::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   const prehend::cli::Action render = prehend::cli::add_render_command(app);
   const prehend::cli::Action export_ = prehend::cli::add_export_command(app);
   const prehend::cli::Action sweep = prehend::cli::add_sweep_command(app);
+  const prehend::cli::Action taxonomy = prehend::cli::add_taxonomy_command(app);
 
   try {
     app.parse(argc, argv);
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("export")) return export_();
     if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("taxonomy")) return taxonomy();
     if (app.got_subcommand("validate") || app.got_subcommand("run") || app.got_subcommand("schema")) return plans();
   } catch (const prehend::InputError& e) {
     std::cerr << "prehend: error: " << e.what() << "\n";

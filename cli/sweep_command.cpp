@@ -21,7 +21,7 @@ struct SweepCommandOptions {
   int hands = 5;
   double min_hand = 0.165, max_hand = 0.205;
   std::vector<std::string> products;
-  std::string type = "cylindrical";
+  std::string type = "medium-wrap";
   double mu = 1.0;
   int jobs = 0;
   bool quiet = false;
@@ -60,7 +60,7 @@ Action add_sweep_command(CLI::App& app) {
   c->add_option("--min-hand", o->min_hand, "Shortest hand (m; 0.165: a 5th-percentile woman)")->default_str("0.165");
   c->add_option("--max-hand", o->max_hand, "Longest hand (m; 0.205: a 95th-percentile man)")->default_str("0.205");
   c->add_option("--product", o->products, "cylinder:MM, prism:MM or paper (repeatable; default: paper 002's eight)");
-  c->add_option("--type", o->type, "Grasp type")->default_str("cylindrical");
+  c->add_option("--type", o->type, "Grasp type")->default_str("medium-wrap");
   c->add_option("--mu", o->mu, "Friction coefficient of the products")->check(CLI::Range(0.0, 5.0))->default_str("1");
   c->add_option("--jobs", o->jobs, "Threads (default: the number of cores)")->check(CLI::Range(0, 256));
   c->add_flag("--quiet", o->quiet, "Print nothing but errors");

@@ -45,7 +45,7 @@
   </object>
 
   <!-- stands on its lower edge; back face at z = 0.45 m, front (and button) towards Bob -->
-  <object name="panel" mass="1.5kg" friction="0.6">
+  <object name="panel" mass="1.5kg" friction="0.6" fixed="true">
     <pose position="-0.05 1.00000 0.370"/>
     <mesh file="../objects/panel.ply"/>
     <part name="button"><pose position="0 0 -24mm" rotation="90 0 0"/><cylinder radius="10mm" height="8mm"/></part>

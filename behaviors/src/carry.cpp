@@ -22,7 +22,7 @@ ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::f
   hand.hold = -1;
   if (hand.held) ctx.world.detach(*hand.held);
   hand.held.reset();
-  const GraspType& type = find_grasp_type(hand.grasp_type.empty() ? "cylindrical" : hand.grasp_type);
+  const GraspType& type = find_grasp_type(hand.grasp_type.empty() ? "medium-wrap" : hand.grasp_type);
   return run(MoveJointsProgram::to("open hand", detail::finger_dofs(hand),
                                    hand_postures(*ctx.actor.body, hand.side, type, hand.thumb_variant).preshape, duration));
 }

@@ -98,7 +98,7 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
   record.side = p_.side;
   record.object = p_.object;
   record.part = p_.part;
-  record.type = p_.type;
+  record.type = type_.name;
   record.time = ctx.time;
   for (const SensorContact& c : ctx.world.contacts()) {
     if (c.object != object_ || c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
@@ -143,7 +143,16 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
   // a pinch, when thumb and index both touch.
   // With two hands, each presses on its side and the other opposes it: the
   // palm or two fingers on the part are enough.
-  const bool held = p_.bimanual ? (palm || static_cast<int>(record.touching_fingers.size()) >= 2)
+  // A hook holds on two hooked fingers without the thumb or the palm; a
+  // push or a press needs only its fingers (or palm) on the part, and holds
+  // nothing.
+  bool all_active = true;
+  for (int f : type_.active_fingers)
+    all_active = all_active && std::count(record.touching_fingers.begin(), record.touching_fingers.end(), f) > 0;
+  const bool hook = !type_.palm && std::find(type_.active_fingers.begin(), type_.active_fingers.end(), 1) == type_.active_fingers.end();
+  const bool held = !type_.holds ? (all_active && (!type_.palm || palm))
+                    : p_.bimanual ? (palm || static_cast<int>(record.touching_fingers.size()) >= 2)
+                    : hook ? fingers >= 2
                     : type_.reference == GraspReference::Pinch ? (thumb && fingers >= 1)
                                                                 : ((thumb || palm) && fingers >= 2);
   if (!held) {
@@ -151,6 +160,10 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
     return fail(ctx, OutcomeKind::ClosedOnNothing,
                 "the hand closed with " + std::to_string(record.touching_fingers.size()) + " finger(s)" +
                     (palm ? " and the palm" : "") + " on '" + p_.object + "': not enough to hold it");
+  }
+  if (!type_.holds) {  // pressed or pushed on: touching, not holding
+    ctx.actor.grasps.push_back(record);
+    return succeed(ctx);
   }
   const JointId wrist = ctx.actor.body->joint(std::string(1, p_.side) + "_radiocarpal");
   ctx.world.attach(object_, ctx.actor.index, wrist, *ctx.actor.state);

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <span>
 
+#include "prehend/behaviors/box_faces.h"
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/hand_sensors.h"
 
@@ -145,11 +146,92 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
   return most_natural_first(std::move(out));
 }
 
+// A box pinched (paper 001 §4.3, Block Reference): the block frames that
+// survive the heuristics (box_faces.h), cheapest first, the thumb on the
+// frame's thumb face and the index on the opposite one, the palm coming onto
+// the goal face. The pinch reference (x thumb tip to index tip, y the
+// approach, z = x × y) is the block frame with x kept, y = the frame's -z
+// (the approach) and z = the frame's y. Frames wider than the open pinch, or
+// with a contact face against another part of the object (a mug handle's
+// inner face), are left out. Each frame is also tried with the reference
+// moved towards the goal face (the paper's search from the centre towards
+// the border, in steps the planner's clearance check picks from), along the
+// contact faces, with the approach tilted about the pinch axis by up to 40°
+// (the fingertips stay on the same faces) and twisted about it by 20°
+// (within the friction cone of μ ≥ 0.4, the pads still press on the same
+// faces), each step a little more costly.
+std::vector<GraspTarget> box_pinch_candidates(const Body& body, const BodyState& state, char side,
+                                              const SceneObject& object, const GraspPart& part,
+                                              const Eigen::Isometry3d& wrist_from_tool, double aperture) {
+  const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
+  const Primitive& box = part.primitive;
+  const Eigen::Matrix3d pinch_from_frame = pinch_from_block_frame();
+  const JointId wrist = body.chain(std::string(1, side) + "_arm").tip;
+  Eigen::Isometry3d world_from_hand = state.world_from_joint[wrist] * wrist_from_tool;
+  world_from_hand.linear() = world_from_hand.linear() * pinch_from_frame;
+  const std::vector<BoxGraspFrame> frames =
+      box_grasp_frames(box, world_from_part, box_viewpoint(body, state, side, world_from_hand));
+
+  // A face whose centre is inside (or within 2 mm of) another part of the
+  // object has no room for a fingertip.
+  auto covered = [&](const Eigen::Vector3d& world_point) {
+    for (const GraspPart& other : object.parts) {
+      if (&other == &part || other.name == part.name) continue;
+      const Eigen::Isometry3d part_from_world = (object.world_from_object * other.object_from_part).inverse();
+      if (other.primitive.signed_distance(part_from_world * world_point) < 0.002) return true;
+    }
+    return false;
+  };
+
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  std::vector<GraspTarget> out;
+  for (const BoxGraspFrame& f : frames) {
+    if (f.width > aperture) continue;
+    const Eigen::Matrix3d& r = f.world_from_frame.linear();
+    const Eigen::Vector3d centre = f.world_from_frame.translation(), x = r.col(0), y = r.col(1), z = r.col(2);
+    if (covered(centre - 0.5 * f.width * x) || covered(centre + 0.5 * f.width * x)) continue;
+    const double half_depth = 0.5 * f.depth, half_length = 0.5 * f.length;
+    // A little on the hand's side of the centre, so that closing fingertips
+    // do not run into a table the box lies on (as for the other primitives),
+    // then further towards the goal face.
+    const double base = std::min(0.6 * half_depth, 0.006);
+    std::vector<double> towards_goal{base};
+    for (double fraction : {0.35, 0.7})
+      if (fraction * half_depth > towards_goal.back() + 1e-4) towards_goal.push_back(fraction * half_depth);
+    for (double shift : towards_goal) {
+      for (double along : {0.0, 0.3, -0.3}) {
+        for (double twist : {0.0, 20.0, -20.0}) {
+          for (double tilt : {0.0, 20.0, -20.0, 40.0, -40.0}) {
+            const Eigen::Matrix3d turned = r * Eigen::AngleAxisd(twist * kDeg, Eigen::Vector3d::UnitZ()) *
+                                           Eigen::AngleAxisd(tilt * kDeg, Eigen::Vector3d::UnitX());
+            const Eigen::Vector3d approach = -turned.col(2);
+            if (approach.dot(up) > kPalmFromBelowCos) continue;  // tilted into coming from below
+            GraspTarget t;
+            t.wrist_from_tool = wrist_from_tool;
+            t.world_from_tool = Eigen::Isometry3d::Identity();
+            t.world_from_tool.linear() = turned * pinch_from_frame.transpose();
+            t.world_from_tool.translation() = centre + shift * z + along * half_length * y;
+            t.approach = approach;
+            t.cost = f.cost + 0.3 * (half_depth > 0 ? (shift - base) / half_depth : 0.0) + 0.3 * std::abs(along) +
+                     0.005 * (std::abs(tilt) + std::abs(twist));
+            t.pinch = true;
+            t.across = turned.col(0);
+            t.along = along;
+            out.push_back(std::move(t));
+          }
+        }
+      }
+    }
+  }
+  return most_natural_first(std::move(out));
+}
+
 // Pinch (paper 001 §4.3: the midpoint of the thumb and index tips at the
 // part's width): the reference frame's x axis runs from the thumb tip to the
 // index tip, its y axis is the approach (from the wrist towards the
 // fingertips' midpoint); the pinch axis goes across the part, the approach
-// comes from above for parts lying down.
+// comes from above for parts lying down. Boxes take the faces their block
+// frames choose (box_pinch_candidates).
 std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& state, char side,
                                           const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const HandPostures postures = hand_postures(body, side, type);
@@ -177,16 +259,15 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
   wrist_from_tool.linear().col(1) = ah;
   wrist_from_tool.linear().col(2) = ph.cross(ah);
 
+  if (part.primitive.kind == PrimitiveKind::Box) {
+    // The gap between the thumb and index pads at the pre-shape: the widest
+    // box this pinch closes on.
+    const double aperture = (thumb - index).norm() - sensors[3].radius - sensors[7].radius;
+    return box_pinch_candidates(body, state, side, object, part, wrist_from_tool, aperture);
+  }
   const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
   const Eigen::Vector3d centre = world_from_part.translation(), up = Eigen::Vector3d::UnitY();
   Eigen::Vector3d axis = world_from_part.linear().col(1);
-  if (part.primitive.kind == PrimitiveKind::Box) {
-    // Across the box's thinnest side.
-    int thin = 0;
-    for (int i = 1; i < 3; ++i)
-      if (part.primitive.half_extents[i] < part.primitive.half_extents[thin]) thin = i;
-    axis = world_from_part.linear().col((thin + 1) % 3);
-  }
   const JointId shoulder = body.joint(std::string(1, side) + "_shoulder");
   Eigen::Vector3d horizontal = centre - state.world_from_joint[shoulder].translation();
   horizontal -= horizontal.dot(up) * up;

@@ -1,5 +1,6 @@
 #include "prehend/behaviors/grasp_types.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include "prehend/engine/anthropometry.h"
@@ -8,52 +9,21 @@
 #include "prehend/engine/kinematics.h"
 
 namespace prehend {
-namespace {
-
-const std::vector<GraspType>& types() {
-  static const std::vector<GraspType> all = [] {
-    std::vector<GraspType> t;
-    GraspType wrap;
-    wrap.name = "cylindrical";
-    wrap.description = "medium wrap: palm on the part, fingers around it, thumb opposing (Cutkosky power grasp)";
-    wrap.active_fingers = {1, 2, 3, 4, 5};
-    wrap.palm = true;
-    wrap.wide = {{{-20, -10, -10, -10}, {-20, 8, 0, 0}, {-20, 0, 0, 0}, {-20, 8, 0, 0}, {-20, 12, 0, 0}}};
-    wrap.preshape = {{{-20, -10, 0, 0}, {-5, 4, 10, 7}, {-5, 0, 10, 7}, {-5, 4, 10, 7}, {-5, 6, 10, 7}}};
-    wrap.closed = {{{50, 40, 40, 60}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}, {90, 0, 100, 67}}};
-    wrap.thumb_variants = {{{0, 65, 0, 0}, {0, 60, 0, 0}, {20, 65, 40, 60}},      // abducted, round the far side
-                           {{-10, 30, 0, 0}, {-10, 30, 0, 0}, {45, 45, 40, 60}}};  // half way
-    t.push_back(wrap);
-
-    GraspType pinch;
-    pinch.name = "pinch";
-    pinch.description = "thumb-index pinch: the pads of thumb and index meet across the part (Cutkosky precision grasp)";
-    pinch.active_fingers = {1, 2};
-    pinch.palm = false;
-    pinch.reference = GraspReference::Pinch;
-    // Thumb and index: their closed rows are solved per hand (hand_postures).
-    pinch.wide = {{{-10, 20, 0, 0}, {0, 0, 5, 3}, {60, 0, 80, 53}, {65, 0, 85, 57}, {70, 0, 85, 57}}};
-    pinch.preshape = {{{0, 25, 5, 5}, {25, 0, 30, 20}, {60, 0, 80, 53}, {65, 0, 85, 57}, {70, 0, 85, 57}}};
-    pinch.closed = {{{0, 0, 0, 0}, {50, 0, 60, 40}, {60, 0, 80, 53}, {65, 0, 85, 57}, {70, 0, 85, 57}}};
-    t.push_back(pinch);
-    return t;
-  }();
-  return all;
-}
-
-}  // namespace
 
 const GraspType& find_grasp_type(std::string_view name) {
-  for (const GraspType& g : types())
+  for (const GraspType& g : grasp_taxonomy()) {
     if (g.name == name) return g;
+    for (const std::string& a : g.aliases)
+      if (a == name) return g;
+  }
   std::string known;
-  for (const GraspType& g : types()) known += (known.empty() ? "" : ", ") + g.name;
+  for (const GraspType& g : grasp_taxonomy()) known += (known.empty() ? "" : ", ") + g.name;
   throw InputError("unknown grasp type '" + std::string(name) + "' (known: " + known + ")");
 }
 
 std::vector<std::string> grasp_type_names() {
   std::vector<std::string> names;
-  for (const GraspType& g : types()) names.push_back(g.name);
+  for (const GraspType& g : grasp_taxonomy()) names.push_back(g.name);
   return names;
 }
 
@@ -81,10 +51,11 @@ HandPostures hand_postures(const Body& body, char side, const GraspType& type, i
   for (std::size_t i = 0; i < p.preshape.size(); ++i) p.preshape[i] += opening * (p.wide[i] - p.preshape[i]);
   if (type.reference != GraspReference::Pinch) return p;
 
-  // The thumb's closing path ends on the index tip at the index's closed
-  // posture (solved by CCD for this hand); the pre-shape opens both halfway
-  // back towards wide, so both tips converge on the meeting point, which is
-  // where the reach puts the part.
+  // The thumb's closing path ends on what it meets (the index tip, the
+  // active fingertips' centroid, the index's side) at the fingers' closed
+  // posture, solved by CCD for this hand; the pre-shape opens the thumb and
+  // the active fingers halfway back towards wide, so the tips converge on
+  // the meeting point, which is where the reach puts the part.
   const auto names = finger_chain_names(side);
   const Chain& thumb = body.chain(names[0]);
   const Chain& index = body.chain(names[1]);
@@ -94,15 +65,40 @@ HandPostures hand_postures(const Body& body, char side, const GraspType& type, i
     for (DofId d : body.chain(n).dofs) s.q[d] = p.closed[k++];
   body.constrain(s.q);
   forward_kinematics(body, s);
-  FingerIkOptions options;
-  options.tolerance = 1e-3;
-  (void)solve_finger_ccd(body, thumb, s, world_point(s, index.tip, index.tip_point), options);
-  const Eigen::Vector3d meet =
-      0.5 * (world_point(s, thumb.tip, thumb.tip_point) + world_point(s, index.tip, index.tip_point));
+  Eigen::Vector3d target = world_point(s, index.tip, index.tip_point);
+  if (type.meets == PinchMeets::Fingertips) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (int f : type.active_fingers)
+      if (f > 1) {
+        const Chain& c = body.chain(names[f - 1]);
+        sum += world_point(s, c.tip, c.tip_point);
+        ++count;
+      }
+    if (count > 0) target = sum / count;
+  } else if (type.meets == PinchMeets::IndexSide) {
+    // The middle of the index's middle phalanx (its PIP and DIP joints).
+    target = 0.5 * (s.world_from_joint[index.joints[1]].translation() + s.world_from_joint[index.joints[2]].translation());
+  }
+  Eigen::Vector3d meet = target;
+  if (type.meets != PinchMeets::None) {
+    FingerIkOptions options;
+    options.tolerance = 1e-3;
+    (void)solve_finger_ccd(body, thumb, s, target, options);
+    meet = 0.5 * (world_point(s, thumb.tip, thumb.tip_point) + target);
+    for (std::size_t i = 0; i < thumb.dofs.size(); ++i) p.closed[i] = s.q[thumb.dofs[i]];
+  }
   p.pinch_point = s.world_from_joint[body.chain(std::string(1, side) + "_arm").tip].inverse() * meet;
-  for (std::size_t i = 0; i < thumb.dofs.size(); ++i) p.closed[i] = s.q[thumb.dofs[i]];
-  for (std::size_t i = 0; i < thumb.dofs.size() + index.dofs.size(); ++i)
-    p.preshape[i] = p.wide[i] + 0.5 * (p.closed[i] - p.wide[i]);
+  // Thumb (if it meets anything) and active fingers start halfway.
+  std::size_t first = 0;
+  for (int f = 1; f <= 5; ++f) {
+    const std::size_t count = body.chain(names[f - 1]).dofs.size();
+    const bool converges = std::find(type.active_fingers.begin(), type.active_fingers.end(), f) != type.active_fingers.end() &&
+                           (f > 1 || type.meets != PinchMeets::None);
+    if (converges)
+      for (std::size_t i = first; i < first + count; ++i) p.preshape[i] = p.wide[i] + 0.5 * (p.closed[i] - p.wide[i]);
+    first += count;
+  }
   return p;
 }
 

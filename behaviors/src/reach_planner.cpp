@@ -89,13 +89,17 @@ class ClearanceCheck {
       if (reached && f == 1) thumb = true;
       else if (reached) ++reached_fingers;
     }
-    if (type.reference == GraspReference::Pinch) return thumb && reached_fingers >= 1;
+    const bool thumb_active = std::find(type.active_fingers.begin(), type.active_fingers.end(), 1) != type.active_fingers.end();
+    if (type.reference == GraspReference::Pinch && thumb_active) return thumb && reached_fingers >= 1;
     bool palm = false;
     if (type.palm) {
       const SensorId palm_id = detail::palm_sensor(hand_);
       ctx_.world.query(std::span<const SensorId>(&palm_id, 1), scratch_, contacts_);
       for (const SensorContact& c : contacts_) palm = palm || c.object == target_;
     }
+    // Without the thumb (a hook, a press, a push) the active fingers and, if
+    // the type has it, the palm.
+    if (!thumb_active) return reached_fingers == other_fingers && (!type.palm || palm || other_fingers > 0);
     return (thumb || palm) && reached_fingers == other_fingers;
   }
 

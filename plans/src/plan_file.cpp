@@ -1,10 +1,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "prehend/behaviors/grasp_choice.h"
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/engine/draw_list.h"
 #include "prehend/plans/plan.h"
 #include "prehend/plans/scene_file.h"
@@ -21,19 +24,20 @@ const std::vector<BehaviorSpec>& registry() {
   const ParamSpec part{"part", K::Part, false, "", "its graspable part (default: its first part)"};
   const ParamSpec hand{"hand", K::Hand, false, "auto",
                        "right, left, both or auto (the object's side for reach, grasp and take; else the hand used last)"};
-  const ParamSpec type{"type", K::GraspType, false, "auto", "grasp type, or auto"};
+  const ParamSpec type{"type", K::GraspType, false, "auto", "grasp type of the taxonomy (or an alias), or auto"};
+  const ParamSpec task{"task", K::Task, false, "any", "any, power or precision: what the automatic choice should favour"};
   auto duration = [](const char* value, const char* what) {
     return ParamSpec{"duration", K::Duration, false, value, what};
   };
   static const std::vector<BehaviorSpec> r{
       {"take", "reach for the part, grasp it and lift it: \"take the glass on the table\"",
-       {object, part, hand, type, {"height", K::Length, false, "10cm", "how high to lift it"},
+       {object, part, hand, type, task, {"height", K::Length, false, "10cm", "how high to lift it"},
         duration("1.2s", "of the reach")}},
       {"reach", "move the hand to a grasp pose on the part, opening it wider than the part on the way",
-       {object, part, hand, type, duration("1.2s", "of the reach"),
+       {object, part, hand, type, task, duration("1.2s", "of the reach"),
         {"approach", K::Length, false, "8cm", "distance of the pre-grasp pose along the approach"}}},
       {"grasp", "close the grasp type's fingers until they touch; then the object is held",
-       {object, part, hand, type, duration("0.8s", "of a finger's whole closing path")}},
+       {object, part, hand, type, task, duration("0.8s", "of a finger's whole closing path")}},
       {"lift", "raise the held object", {hand, {"height", K::Length, false, "10cm", "how high"}, duration("1s", "")}},
       {"move", "carry the held object by an offset",
        {hand, {"offset", K::Vector, true, "", "x y z in the world (lengths)"}, duration("1.5s", "")}},
@@ -65,7 +69,17 @@ class PlanParser {
     tinyxml2::XMLDocument doc;
     r_.parse(doc, text);
     const XMLElement* root = &r_.root(doc, "plan", kPlanFormatVersion);
-    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit", "camera"});
+    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit", "camera", "grasp_config"});
+    if (auto config = r_.text(*root, "grasp_config")) {
+      // Thresholds of the automatic grasp choice (assets/grasps/grasp_choice.xml documents them).
+      const std::filesystem::path path = std::filesystem::path(base_dir_) / *config;
+      try {
+        choice_config_ = GraspChoiceConfig::load(path.string());
+      } catch (const InputError& error) {
+        if (error.where().line > 0) throw;
+        r_.fail(*root, "grasp_config '" + *config + "': " + error.problem());
+      }
+    }
     Plan plan;
     plan.file = r_.file();
     plan.name = r_.text(*root, "name").value_or("");
@@ -197,6 +211,25 @@ class PlanParser {
         r_.fail(e, "object '" + object->name + "' has no part '" + part.text + "' (parts: " + list + ")");
       }
     }
+    // The automatic grasp choice (paper 001 §4.2), when the type or the hand
+    // is left to it: both follow from the part, the mass and this hand.
+    std::optional<GraspChoice> choice;
+    if (n.params.count("task")) {
+      const std::string& task = n.params.at("task").text;
+      if (task != "any" && task != "power" && task != "precision")
+        r_.fail(e, "attribute 'task' must be any, power or precision, got '" + task + "'");
+    }
+    const bool auto_type = n.params.count("type") && n.params.at("type").text == "auto";
+    const bool auto_hand = n.params.count("hand") && n.params.at("hand").text == "auto";
+    if (object && (auto_type || auto_hand) && n.params.count("part")) {
+      const GraspPart* part = object->find_part(n.params.at("part").text);
+      const std::string task = n.params.count("task") ? n.params.at("task").text : "any";
+      const Measurements m = resolve_measurements(human_->measurements);
+      if (part)
+        choice = choose_grasp(*object, *part, HandSize{m.hand_length, m.hand_breadth},
+                              task == "power" ? GraspTask::Power : task == "precision" ? GraspTask::Precision : GraspTask::Any,
+                              choice_config_);
+    }
     if (n.params.count("hand")) {
       ParamValue& hand = n.params.at("hand");
       if (hand.text != "right" && hand.text != "left" && hand.text != "auto" && hand.text != "both")
@@ -204,8 +237,13 @@ class PlanParser {
       if (hand.text == "both" && n.element == "place")
         r_.fail(e, "<place> with both hands is not supported yet: release, or place with one hand");
       if (hand.text == "auto") {
-        if (object) {
-          // The object's side of the body: +X is the body's left.
+        if (choice && choice->two_hands) {
+          hand.text = "both";
+          n.note = "auto: both hands (" + choice->reason + ")";
+        } else if (object) {
+          // The object's side of the body (+X is the body's left), when it
+          // is clearly there and nearer that shoulder (paper 001 §4.1: the
+          // right hand by default).
           const Eigen::Vector3d local =
               human_->world_from_body.inverse() * (object->world_from_object * object->parts.front().object_from_part).translation();
           hand.text = local.x() > 0.15 ? "left" : "right";
@@ -222,11 +260,13 @@ class PlanParser {
     if (n.params.count("type")) {
       ParamValue& type = n.params.at("type");
       if (type.text == "auto") {
-        type.text = "cylindrical";
-        n.note += std::string(n.note.empty() ? "" : "; ") + "auto: cylindrical grasp (the default until automatic grasp choice)";
+        if (!choice) r_.fail(e, "type=\"auto\" needs an object with a part to choose from");
+        type.text = choice->type;
+        if (!(auto_hand && choice->two_hands))  // said once: "auto: both hands (...)" has the reason
+          n.note += std::string(n.note.empty() ? "" : "; ") + "auto: " + choice->reason;
       }
       try {
-        (void)find_grasp_type(type.text);
+        type.text = find_grasp_type(type.text).name;  // an alias ("cylindrical") becomes the taxonomy's name
       } catch (const InputError& error) {
         r_.fail(e, error.problem());
       }
@@ -281,6 +321,7 @@ class PlanParser {
   const Scene* scene_ = nullptr;
   const SceneHuman* human_ = nullptr;
   std::string last_hand_ = "right";
+  GraspChoiceConfig choice_config_;
 };
 
 const char* xsd_type(ParamKind k) {
@@ -289,6 +330,7 @@ const char* xsd_type(ParamKind k) {
     case ParamKind::Duration: return "quantity";
     case ParamKind::Vector: return "vector";
     case ParamKind::Hand: return "hand";
+    case ParamKind::Task: return "task";
     default: return "xs:string";
   }
 }
@@ -324,6 +366,9 @@ std::string plan_schema() {
   x += "  <xs:simpleType name=\"hand\">\n    <xs:restriction base=\"xs:string\">\n"
        "      <xs:enumeration value=\"right\"/>\n      <xs:enumeration value=\"left\"/>\n"
        "      <xs:enumeration value=\"both\"/>\n      <xs:enumeration value=\"auto\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+  x += "  <xs:simpleType name=\"task\">\n    <xs:restriction base=\"xs:string\">\n"
+       "      <xs:enumeration value=\"any\"/>\n      <xs:enumeration value=\"power\"/>\n"
+       "      <xs:enumeration value=\"precision\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
   x += "  <xs:group name=\"node\">\n    <xs:choice>\n";
   x += "      <xs:element name=\"sequence\" type=\"container\"/>\n      <xs:element name=\"parallel\" type=\"container\"/>\n";
   for (const BehaviorSpec& s : registry()) x += "      <xs:element name=\"" + s.element + "\" type=\"" + s.element + "\"/>\n";
@@ -347,6 +392,7 @@ std::string plan_schema() {
        "      <xs:attribute name=\"human\" type=\"xs:string\"/>\n"
        "      <xs:attribute name=\"time_limit\" type=\"quantity\"/>\n"
        "      <xs:attribute name=\"camera\" type=\"camera\"/>\n"
+       "      <xs:attribute name=\"grasp_config\" type=\"xs:string\"/>\n"
        "    </xs:complexType>\n  </xs:element>\n"
        "  <xs:simpleType name=\"camera\">\n    <xs:restriction base=\"xs:string\">\n";
   for (const std::string& c : camera_names()) x += "      <xs:enumeration value=\"" + c + "\"/>\n";

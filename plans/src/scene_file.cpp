@@ -18,7 +18,7 @@ using tinyxml2::XMLElement;
 const std::vector<ElementGrammar>& grammar() {
   static const std::vector<ElementGrammar> g{
       {"scene", {"version", "name", "tolerance"}, {"version"}},
-      {"object", {"name", "mass", "friction", "support"}, {"name"}},
+      {"object", {"name", "mass", "friction", "support", "fixed"}, {"name"}},
       {"part", {"name"}, {"name"}},
       {"human", {"name", "stature", "hand_length", "hand_breadth"}, {"name"}},
       {"pose", {"position", "rotation", "facing"}, {}},
@@ -121,6 +121,7 @@ class SceneParser {
     o.mass = r_.positive(e, "mass", Quantity::Mass).value_or(1.0);
     o.friction = r_.positive(e, "friction", Quantity::Number).value_or(1.0);
     o.support = r_.boolean(e, "support").value_or(false);
+    o.fixed = r_.boolean(e, "fixed").value_or(false);
     bool has_pose = false, has_shape = false;
     for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string_view name = c->Name();

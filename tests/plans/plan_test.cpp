@@ -49,7 +49,7 @@ TEST(PlanFile, TakeExpandsToReachGraspLift) {
   EXPECT_EQ(take.children[0].param("part").text, "body");  // the glass's first part
   EXPECT_EQ(take.children[0].param("hand").text, "right");
   EXPECT_NE(take.note.find("auto: right hand"), std::string::npos) << take.note;
-  EXPECT_NE(take.note.find("auto: cylindrical"), std::string::npos) << take.note;
+  EXPECT_NE(take.note.find("→ medium-wrap (power: 0.25 kg ≥ 0.20 kg"), std::string::npos) << take.note;
   EXPECT_DOUBLE_EQ(take.children[2].param("height").number, 0.1);
   EXPECT_EQ(p.human, "alice");
 }
@@ -108,7 +108,7 @@ TEST(PlanFile, BothHandsSplitIntoParallelSteps) {
   expect_error("<take object=\"glass\" hand=\"both\"/>\n<place hand=\"both\"/>", 3, "<place> with both hands is not supported yet");
 }
 
-TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: cylindrical, pinch)"); }
+TEST(PlanFile, UnknownGraspType) { expect_error("<grasp object=\"glass\" type=\"lasso\"/>", 2, "unknown grasp type 'lasso' (known: large-diameter-wrap, medium-wrap,"); }
 
 TEST(PlanFile, DurationWithAWrongUnit) {
   expect_error("<wait duration=\"3 kg\"/>", 2, "attribute 'duration': expected a duration, got '3 kg' (kg is a unit of mass)");
@@ -310,7 +310,7 @@ TEST(Examples, PinchThePen) {
   const RunResult r = run_plan(plan);
   ASSERT_TRUE(r.success) << r.failure;
   ASSERT_EQ(r.grasps.size(), 1u);
-  EXPECT_EQ(r.grasps[0].type, "pinch");
+  EXPECT_EQ(r.grasps[0].type, "thumb-index-pinch");
   EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));  // thumb and index only
   for (const GraspContact& c : r.grasps[0].contacts) EXPECT_NE(c.finger, 0) << "the palm must not touch in a pinch";
   EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);

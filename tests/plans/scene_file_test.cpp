@@ -91,7 +91,7 @@ TEST(SceneFile, UnknownElement) {
 
 TEST(SceneFile, UnknownAttribute) {
   expect_error("<scene version=\"1\">\n  <object name=\"a\" colour=\"red\"><sphere radius=\"1\"/></object>\n</scene>", 2,
-               "unknown attribute 'colour' on <object> (allowed: name, mass, friction, support)");
+               "unknown attribute 'colour' on <object> (allowed: name, mass, friction, support, fixed)");
 }
 
 TEST(SceneFile, MissingName) {

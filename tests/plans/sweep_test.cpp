@@ -51,7 +51,7 @@ TEST(Sweep, EveryCellIsARunOnItsOwnScene) {
   const std::string csv = sweep_csv(cells);
   EXPECT_EQ(csv.rfind("hand_length_m,hand_breadth_m,stature_m,product,shape,dimension_mm,grasp_type,outcome,force_closure,epsilon,volume,fingers\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
-  EXPECT_NE(csv.find("0.1700,0.0787,1.574,cylinder_60,cylinder,60.0,cylindrical,\"success\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("0.1700,0.0787,1.574,cylinder_60,cylinder,60.0,medium-wrap,\"success\","), std::string::npos) << csv;
   const std::string svg = sweep_svg(cells);
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 10, true);
   EXPECT_NE(svg.find("<polyline"), std::string::npos);

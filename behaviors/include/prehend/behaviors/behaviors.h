@@ -22,7 +22,7 @@ class ReachBehavior : public Behavior {
   struct Params {
     std::string object, part;  ///< part empty: the object's first part
     char side = 'r';
-    std::string type = "cylindrical";
+    std::string type = "medium-wrap";
     double duration = 1.2;           ///< s
     double approach_distance = 0.08;  ///< m
   };
@@ -45,7 +45,7 @@ class GraspBehavior : public Behavior {
   struct Params {
     std::string object, part;
     char side = 'r';
-    std::string type = "cylindrical";
+    std::string type = "medium-wrap";
     double duration = 0.8;  ///< s for a finger's whole closing path
     bool bimanual = false;  ///< one of two hands: the other hand provides the opposition
   };

@@ -1,10 +1,11 @@
 #pragma once
-// Grasp types the behaviours can execute: which fingers close, their
-// pre-shapes and closing paths (paper 002 §3.3: from open to clenched), and
-// how the hand's reference frame sits on the part's primitive (paper 001
-// §4.3). This is the starting set (a medium wrap, usable on cylinders,
-// spheres and boxes); the full taxonomy, shared with grasp analysis, comes
-// with the grasp-knowledge work.
+// The grasp taxonomy (paper 000 §3.1: Cutkosky's, extended with flat and
+// non-prehensile grasps) as the behaviours execute it: per type its class,
+// opposition and virtual fingers, which fingers close, their pre-shapes and
+// closing paths (paper 002 §3.3: from open to clenched), and how the hand's
+// reference frame sits on the part's primitive (paper 001 §4.3). The types
+// come from one data file, assets/grasps/taxonomy.xml, compiled into the
+// program; grasp analysis reads the same file.
 
 #include <array>
 #include <string>
@@ -14,20 +15,43 @@
 #include <Eigen/Core>
 
 #include "prehend/engine/body.h"
+#include "prehend/engine/error.h"
 
 namespace prehend {
 
-/// Where the hand's reference frame sits (paper 001 §4.3).
+/// How the reach places the hand's reference frame (paper 001 §4.3).
 enum class GraspReference {
-  Palm,   ///< on the palm's surface: wraps, the palm against the part
-  Pinch,  ///< midway between the thumb and index fingertips, across the part
+  Palm,   ///< the palm's surface point faces the part: wraps, spheres, disks, hook, platform
+  Pinch,  ///< the point between the thumb tip and what it meets, across the part
+};
+
+/// Cutkosky's first split, plus the non-prehensile grasps of paper 000 §3.1.
+enum class GraspClass { Power, Precision, NonPrehensile };
+const char* to_string(GraspClass c);
+
+/// Pinch frame: what the thumb tip closes onto.
+enum class PinchMeets {
+  IndexTip,    ///< the index fingertip (thumb-index pinch)
+  Fingertips,  ///< the centroid of the active fingers' tips (tripod, thumb-n-finger)
+  IndexSide,   ///< the side of the index's middle phalanx (lateral pinch)
+  None,        ///< nothing: the reference is the index fingertip itself (button press)
 };
 
 struct GraspType {
   std::string name;
+  std::vector<std::string> aliases;  ///< other names plans may use ("cylindrical")
   std::string description;
+  GraspClass grasp_class = GraspClass::Power;
+  std::string shape;       ///< prismatic, circular, flat or none: the object shape it suits
+  std::string opposition;  ///< pad, palm or side (Iberall)
+  /// Groups that oppose each other: "palm" or finger numbers, e.g. {"palm", "2 3 4 5", "1"}.
+  std::vector<std::string> virtual_fingers;
+  std::string reference_point;  ///< index-mcp, open-hand-centre, pinch-midpoint, tripod-centre, ... (paper 001 §4.3)
   std::vector<int> active_fingers;  ///< 1 thumb ... 5 little
   bool palm = false;                ///< the palm touches the object
+  bool holds = true;                ///< a held object is attached to the hand (not so for a push or a press)
+  PinchMeets meets = PinchMeets::IndexTip;  ///< Pinch frame only
+  SourceLocation where;             ///< in the taxonomy file
   /// Finger postures in degrees, per finger (thumb first), in the chain's DOF
   /// order: thumb CMC flexion, CMC abduction, MCP flexion, IP flexion; fingers
   /// MCP flexion, MCP abduction, PIP flexion, DIP flexion (coupled).
@@ -59,7 +83,13 @@ struct HandPostures {
 /// thinner than the pre-shape expects).
 HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant = 0, double opening = 0.0);
 
-/// Throws InputError naming the known types when `name` is unknown.
+/// The taxonomy compiled into the program (assets/grasps/taxonomy.xml).
+const std::vector<GraspType>& grasp_taxonomy();
+/// Reads a taxonomy file; errors name the file and line.
+std::vector<GraspType> load_grasp_taxonomy(const std::string& path);
+std::vector<GraspType> parse_grasp_taxonomy(const std::string& xml, const std::string& file_name);
+
+/// By name or alias. Throws InputError naming the known types when unknown.
 const GraspType& find_grasp_type(std::string_view name);
 std::vector<std::string> grasp_type_names();
 

@@ -34,6 +34,7 @@ struct SceneObject {
   double mass = 1.0;      ///< kg
   double friction = 1.0;  ///< Coulomb coefficient
   bool support = false;   ///< other objects may be put on it (a table)
+  bool fixed = false;     ///< mounted (a switch panel, a door): pressed or pushed, never lifted
   std::vector<GraspPart> parts;
   SourceLocation where;
 

@@ -28,7 +28,7 @@ std::vector<SweepProduct> paper_products();
 struct SweepOptions {
   std::vector<double> hand_lengths;  ///< m
   std::vector<SweepProduct> products;
-  std::string grasp_type = "cylindrical";
+  std::string grasp_type = "medium-wrap";
   double friction = 1.0;  ///< μ of every product (paper 002 §5.1)
   int jobs = 2;
   std::string scene_dir;  ///< where the generated scene files go (kept, so any cell can be rerun)
