@@ -10,11 +10,14 @@
 #include <cstdio>
 
 #include "hand_support.h"
+#include "prehend/behaviors/dichotomy.h"
 #include "prehend/engine/arm_ik.h"
 
 namespace prehend::detail {
 
 namespace {
+
+constexpr double kMaxStandoff = 0.03;  // m: farther, the fingers no longer reach round the part
 
 // Checks postures of the hand against the scene without moving anything:
 // clear when no sensor is deeper than the tolerance in anything and none
@@ -229,31 +232,59 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       bool clear_somewhere = false;
       const int thumbs = static_cast<int>(type.thumb_variants.size()) + 1;
       const int openings = static_cast<int>(variants.size()) / thumbs;
-      for (double standoff : {0.0, 0.01, 0.02}) {
+      // At a stand-off s (m, back along the approach): the first variant
+      // clear of the scene whose fingers close on the part; whether the part
+      // itself was in the way of any variant.
+      struct Attempt {
+        int variant = -1;
+        bool part_in_way = false, reached = true;
+        Eigen::VectorXd q;
+      };
+      auto attempt_at = [&](double standoff) {
+        Attempt a;
         Eigen::Isometry3d away = c.world_from_tool;
         away.translation() -= standoff * c.approach;
-        if (standoff > 0.0 && !ik.solve(state, away, q, start).converged()) break;
+        a.q = q;
+        if (standoff > 0.0 && !ik.solve(state, away, a.q, start).converged()) {
+          a.reached = false;
+          return a;
+        }
         // Each opening with every thumb placement; a wider opening only when
         // the part itself was in the way of the last one.
-        bool part_in_way = false;  // at this stand-off, by any variant
-        for (int o = 0; o < openings && variant < 0; ++o) {
+        for (int o = 0; o < openings && a.variant < 0; ++o) {
           bool part_in_way_here = false;
-          for (int t = 0; t < thumbs && variant < 0; ++t) {
+          for (int t = 0; t < thumbs && a.variant < 0; ++t) {
             const Variant& v = variants[o * thumbs + t];
-            const auto b = check.blocker(q, v.postures.preshape);
+            const auto b = check.blocker(a.q, v.postures.preshape);
             part_in_way_here = part_in_way_here || b == ClearanceCheck::Blocker::Target;
             if (b != ClearanceCheck::Blocker::None) continue;
             clear_somewhere = true;
-            if (check.closes_on_target(q, v.postures.preshape, v.postures.closed, type)) {
-              variant = o * thumbs + t;
-              c.standoff = standoff;
-              c.world_from_tool = away;
-            }
+            if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) a.variant = o * thumbs + t;
           }
-          part_in_way = part_in_way || part_in_way_here;
+          a.part_in_way = a.part_in_way || part_in_way_here;
           if (!part_in_way_here) break;
         }
-        if (variant >= 0 || !part_in_way) break;
+        return a;
+      };
+      Attempt found = attempt_at(0.0);
+      double standoff = 0.0;
+      if (found.variant < 0 && found.part_in_way) {
+        // Paper 001 §4.3: the hand's posture at the centre meets the part, so
+        // a dichotomy search finds the nearest stand-off where it does not
+        // (to 1 mm, within 3 cm).
+        auto settled = [](const Attempt& a) { return a.reached && (a.variant >= 0 || !a.part_in_way); };
+        const std::optional<double> nearest =
+            nearest_clear_offset([&](double s) { return settled(attempt_at(s)); }, 0.0, kMaxStandoff, 0.001);
+        if (nearest) {
+          standoff = *nearest;
+          found = attempt_at(standoff);
+        }
+      }
+      if (found.variant >= 0) {
+        variant = found.variant;
+        q = found.q;
+        c.standoff = standoff;
+        c.world_from_tool.translation() -= standoff * c.approach;
       }
       if (variant < 0) {
         ++(clear_somewhere ? blocked_closing : blocked_at);

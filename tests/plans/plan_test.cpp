@@ -303,6 +303,19 @@ TEST(Examples, TakeTheHammerByItsHandle) {
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
   const double lifted = r.recording.frames.back().objects[1].translation().y() - hammer.translation().y();
   EXPECT_NEAR(lifted, 0.10, 0.01);
+  // The automatic choice: a power grasp (0.6 kg) round a 30 mm handle.
+  EXPECT_EQ(g.type, "small-diameter-wrap");
+  // The pre-shape at the handle's centre meets the handle (the thenar): the
+  // dichotomy search (paper 001 §4.3) stands the palm off by the least that
+  // clears it, to 1 mm, not by a fixed step.
+  std::string reach_detail;
+  for (const auto& b : r.behaviors)
+    if (b.type == "reach") reach_detail = b.detail;
+  const std::size_t at = reach_detail.find("standing off ");
+  ASSERT_NE(at, std::string::npos) << reach_detail;
+  const int mm = std::stoi(reach_detail.substr(at + 13));
+  EXPECT_GE(mm, 1);
+  EXPECT_LE(mm, 5) << reach_detail;
 }
 
 TEST(Examples, PinchThePen) {

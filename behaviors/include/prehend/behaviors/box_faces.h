@@ -55,7 +55,7 @@ Eigen::Matrix3d pinch_from_block_frame();
 struct BoxGraspFrame {
   Eigen::Isometry3d world_from_frame = Eigen::Isometry3d::Identity();  ///< at the box's centre
   int goal_face = 0;   ///< the face z leaves through, the palm against it (box frame numbering)
-  int thumb_face = 0;  ///< the contact face the thumb is on; the index's is its opposite (the -x face of the frame)
+  int thumb_face = 0;  ///< the contact face the thumb is on (the frame's -x side); the index's is the opposite one
   double width = 0.0;   ///< m between the contact faces (the box's extent along x)
   double length = 0.0;  ///< m the contact faces extend along y
   double depth = 0.0;   ///< m from the goal face to the opposite face (along z)
