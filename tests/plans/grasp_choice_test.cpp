@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -11,6 +12,7 @@
 #include "prehend/behaviors/grasp_choice.h"
 #include "prehend/behaviors/grasp_types.h"
 #include "prehend/plans/plan.h"
+#include "prehend/plans/run.h"
 #include "prehend/plans/scene_file.h"
 
 namespace prehend {
@@ -214,6 +216,54 @@ TEST(GraspChoice, PlansUseTheChoice) {
         << e.what();
   }
 }
+
+}  // namespace
+}  // namespace prehend
+
+namespace prehend {
+namespace {
+
+// End to end: the example plans that leave the type (and some the hand) to
+// the choice run with the chosen grasp, and every active finger touches.
+struct AutoExample {
+  const char* file;
+  const char* type;
+  std::vector<char> hands;
+};
+
+class AutoChoiceExamples : public ::testing::TestWithParam<AutoExample> {};
+
+TEST_P(AutoChoiceExamples, RunWithTheChosenGrasp) {
+  const AutoExample& x = GetParam();
+  const Plan plan = load_plan(std::string(PREHEND_SOURCE_DIR "/examples/") + x.file);
+  RunOptions options;
+  options.evaluate_grasps = false;
+  const RunResult r = run_plan(plan, options);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), x.hands.size());
+  for (std::size_t i = 0; i < r.grasps.size(); ++i) {
+    const GraspRecord& g = r.grasps[i];
+    EXPECT_EQ(g.type, x.type) << x.file;
+    EXPECT_EQ(g.side, x.hands[i]) << x.file;
+    for (int f : find_grasp_type(g.type).active_fingers)
+      EXPECT_NE(std::count(g.touching_fingers.begin(), g.touching_fingers.end(), f), 0) << x.file << ": finger " << f;
+  }
+  bool explained = false;
+  for (const auto& b : r.behaviors) explained = explained || b.note.find(std::string("→ ") + x.type) != std::string::npos;
+  EXPECT_TRUE(explained) << "the report says why " << x.type << " was chosen";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, AutoChoiceExamples,
+    ::testing::Values(AutoExample{"take_glass.xml", "medium-wrap", {'r'}}, AutoExample{"take_ball.xml", "power-sphere", {'r'}},
+                      AutoExample{"take_mug.xml", "medium-wrap", {'l'}}, AutoExample{"take_bottle.xml", "medium-wrap", {'l'}},
+                      AutoExample{"pinch_pen.xml", "thumb-index-pinch", {'r'}},
+                      AutoExample{"take_hammer.xml", "small-diameter-wrap", {'r'}},
+                      AutoExample{"carry_box.xml", "large-diameter-wrap", {'r', 'l'}}),
+    [](const auto& info) {
+      std::string n = info.param.file;
+      return n.substr(0, n.find('.'));
+    });
 
 }  // namespace
 }  // namespace prehend
