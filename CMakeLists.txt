@@ -31,6 +31,7 @@ add_subdirectory(engine)
 add_subdirectory(motor)
 add_subdirectory(behaviors)
 add_subdirectory(plans)
+add_subdirectory(analysis)
 add_subdirectory(cli)
 
 if(PREHEND_BUILD_TESTS)

@@ -14,11 +14,13 @@ add_library(prehend_behaviors
   src/behavior.cpp
   src/grasp_types.cpp
   src/grasp_choice.cpp
+  src/posture_generation.cpp
   src/grasp_frames.cpp
   src/box_faces.cpp
   src/reach.cpp
   src/reach_planner.cpp
   src/grasp.cpp
+  src/posture.cpp
   src/carry.cpp
 )
 add_library(prehend::behaviors ALIAS prehend_behaviors)

@@ -9,11 +9,13 @@ add_executable(prehend
   export_command.cpp
   sweep_command.cpp
   taxonomy_command.cpp
+  analyze_command.cpp
+  posture_command.cpp
   outputs.cpp
   plan_command.cpp
   evaluate_command.cpp
   cli_support.cpp
 )
-target_link_libraries(prehend PRIVATE prehend::plans nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(prehend PRIVATE prehend::plans prehend::analysis nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(prehend PRIVATE PREHEND_VERSION="${PROJECT_VERSION}"
                                            PREHEND_SOURCE_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/plans/schema")

@@ -22,7 +22,11 @@ Action add_render_command(CLI::App& app);
 Action add_export_command(CLI::App& app);
 /// sweep: hand sizes x products.
 Action add_sweep_command(CLI::App& app);
+/// posture: a grasp posture from point pairs (paper 002 §4).
+Action add_posture_command(CLI::App& app);
 /// taxonomy: the grasp types.
 Action add_taxonomy_command(CLI::App& app);
+/// analyze: classify a data-glove recording.
+Action add_analyze_command(CLI::App& app);
 
 }  // namespace prehend::cli

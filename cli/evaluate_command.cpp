@@ -1,5 +1,5 @@
 // prehend evaluate CONTACTS.json: force closure, epsilon and volume of a set
-// of contacts (docs/grasp-quality.md).
+// of contacts, in the L1 or the L-infinity wrench space (docs/grasp-quality.md).
 
 #include <nlohmann/json.hpp>
 
@@ -35,8 +35,20 @@ int evaluate(const std::string& file) {
   const Eigen::Vector3d com = doc.contains("com") ? vec3(doc["com"], "'com'", file) : Eigen::Vector3d::Zero();
   const double mu = doc.value("mu", 1.0);
   const int edges = doc.value("edges", 8);
+  GraspQualityOptions options;
   const std::string gws = doc.value("gws", "L1");
-  if (gws != "L1") throw InputError(SourceLocation{file, 0}, "gws '" + gws + "' is not supported yet (only L1)");
+  if (gws == "Linf") {
+    options.space = WrenchSpace::LInf;
+  } else if (gws != "L1") {
+    throw InputError(SourceLocation{file, 0}, "gws must be \"L1\" or \"Linf\", got '" + gws + "'");
+  }
+  // The L-infinity volume needs the whole Minkowski sum, within reach for
+  // about 4 frictional contacts: asked for, not assumed.
+  options.volume = options.space == WrenchSpace::L1;
+  if (doc.contains("volume")) {
+    if (!doc["volume"].is_boolean()) throw InputError(SourceLocation{file, 0}, "'volume' must be true or false");
+    options.volume = doc["volume"].get<bool>();
+  }
   if (!doc.contains("contacts") || !doc["contacts"].is_array())
     throw InputError(SourceLocation{file, 0}, "'contacts' must be an array");
   std::vector<WrenchContact> contacts;
@@ -70,8 +82,14 @@ int evaluate(const std::string& file) {
     }
     if (!(scale > 0.0)) throw InputError(SourceLocation{file, 0}, "the torque scale must be positive");
   }
-  const GraspQuality q = evaluate_grasp(contacts, com, scale);
-  nlohmann::ordered_json out{{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", q.volume}};
+  GraspQuality q;
+  try {
+    q = evaluate_grasp(contacts, com, scale, options);
+  } catch (const InputError& e) {  // an L-infinity volume out of reach: say which file, and what to do
+    throw InputError(SourceLocation{file, 0}, e.problem() + " (\"volume\": false asks for epsilon alone)");
+  }
+  nlohmann::ordered_json out{{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", nullptr}};
+  if (options.volume) out["volume"] = q.volume;
   std::cout << out.dump() << "\n";
   return 0;
 }

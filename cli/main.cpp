@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   const prehend::cli::Action export_ = prehend::cli::add_export_command(app);
   const prehend::cli::Action sweep = prehend::cli::add_sweep_command(app);
   const prehend::cli::Action taxonomy = prehend::cli::add_taxonomy_command(app);
+  const prehend::cli::Action analyze = prehend::cli::add_analyze_command(app);
+  const prehend::cli::Action posture = prehend::cli::add_posture_command(app);
 
   try {
     app.parse(argc, argv);
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("export")) return export_();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("taxonomy")) return taxonomy();
+    if (app.got_subcommand("analyze")) return analyze();
+    if (app.got_subcommand("posture")) return posture();
     if (app.got_subcommand("validate") || app.got_subcommand("run") || app.got_subcommand("schema")) return plans();
   } catch (const prehend::InputError& e) {
     std::cerr << "prehend: error: " << e.what() << "\n";

@@ -34,6 +34,7 @@ add_library(prehend_engine
   src/rig_import.cpp
   src/animation_export.cpp
   src/grasp_quality.cpp
+  src/grasp_wrench_space.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

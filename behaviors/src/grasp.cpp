@@ -91,17 +91,18 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
   finish(ctx);
 }
 
-void GraspBehavior::finish(BehaviorContext& ctx) {
-  // Every finger has stopped: which ones touch the object?
-  Hand& hand = ctx.actor.hand(p_.side);
+namespace detail {
+
+GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object_id, const std::string& part,
+                         const GraspType& type, bool bimanual) {
   GraspRecord record;
-  record.side = p_.side;
-  record.object = p_.object;
-  record.part = p_.part;
-  record.type = type_.name;
+  record.side = hand.side;
+  record.object = ctx.world.object_name(object_id);
+  record.part = part;
+  record.type = type.name;
   record.time = ctx.time;
   for (const SensorContact& c : ctx.world.contacts()) {
-    if (c.object != object_ || c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
+    if (c.object != object_id || c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
     const SensorDef& def = ctx.world.sensor(c.sensor);
     record.contacts.push_back({def.name, ctx.actor.body->segment_name(def.joint), def.finger, c});
     if (def.finger > 0 && std::find(record.touching_fingers.begin(), record.touching_fingers.end(), def.finger) ==
@@ -113,65 +114,75 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
   // simulation: it costs milliseconds): the centre of the object's bounds
   // stands in for the centre of mass; the torque scale is the largest radius
   // from there.
-  {
-    const SceneObject& obj = ctx.scene.objects[object_];
-    const Eigen::Isometry3d pose = ctx.world.object_pose(object_);
-    const Eigen::AlignedBox3d local = obj.local_bounds();
-    const Eigen::Vector3d com = pose * local.center();
-    double radius = 0.5 * local.sizes().norm();
-    if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&obj.shape)) {
-      radius = 0.0;
-      for (const Eigen::Vector3d& v : (*mesh)->vertices) radius = std::max(radius, (v - local.center()).norm());
-    } else {
-      radius = std::get<Primitive>(obj.shape).max_radius();
-    }
-    // A two-handed grasp is judged on both hands' contacts together.
-    std::vector<WrenchContact> wrench;
-    for (const SensorContact& c : ctx.world.contacts()) {
-      const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
-      if (c.object == object_ && (mine || p_.bimanual)) wrench.push_back({c.point, c.normal, obj.friction, 8});
-    }
-    record.wrench = std::move(wrench);
-    record.centre_of_mass = com;
-    record.torque_scale = std::max(radius, 1e-6);
+  const SceneObject& obj = ctx.scene.objects[object_id];
+  const Eigen::Isometry3d pose = ctx.world.object_pose(object_id);
+  const Eigen::AlignedBox3d local = obj.local_bounds();
+  double radius = 0.5 * local.sizes().norm();
+  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&obj.shape)) {
+    radius = 0.0;
+    for (const Eigen::Vector3d& v : (*mesh)->vertices) radius = std::max(radius, (v - local.center()).norm());
+  } else {
+    radius = std::get<Primitive>(obj.shape).max_radius();
   }
-  for (const auto& [f, id] : fingers_) record.active_fingers.push_back(f);
+  // A two-handed grasp is judged on both hands' contacts together.
+  for (const SensorContact& c : ctx.world.contacts()) {
+    const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
+    if (c.object == object_id && (mine || bimanual)) record.wrench.push_back({c.point, c.normal, obj.friction, 8});
+  }
+  record.centre_of_mass = pose * local.center();
+  record.torque_scale = std::max(radius, 1e-6);
+  for (int f : type.active_fingers) record.active_fingers.push_back(f);
+  return record;
+}
+
+bool holds(const GraspRecord& record, const GraspType& type, bool bimanual) {
   const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });
   const bool thumb = std::count(record.touching_fingers.begin(), record.touching_fingers.end(), 1) > 0;
   const int fingers = static_cast<int>(record.touching_fingers.size()) - (thumb ? 1 : 0);
   // Held when the thumb or the palm opposes at least two touching fingers;
-  // a pinch, when thumb and index both touch.
-  // With two hands, each presses on its side and the other opposes it: the
-  // palm or two fingers on the part are enough.
-  // A hook holds on two hooked fingers without the thumb or the palm; a
-  // push or a press needs only its fingers (or palm) on the part, and holds
-  // nothing.
+  // a pinch, when thumb and index both touch. With two hands, each presses
+  // on its side and the other opposes it: the palm or two fingers on the
+  // part are enough. A hook holds on two hooked fingers without the thumb
+  // or the palm; a push or a press needs only its fingers (or palm) on the
+  // part, and holds nothing.
   bool all_active = true;
-  for (int f : type_.active_fingers)
+  for (int f : type.active_fingers)
     all_active = all_active && std::count(record.touching_fingers.begin(), record.touching_fingers.end(), f) > 0;
-  const bool hook = !type_.palm && std::find(type_.active_fingers.begin(), type_.active_fingers.end(), 1) == type_.active_fingers.end();
-  const bool held = !type_.holds ? (all_active && (!type_.palm || palm))
-                    : p_.bimanual ? (palm || static_cast<int>(record.touching_fingers.size()) >= 2)
-                    : hook ? fingers >= 2
-                    : type_.reference == GraspReference::Pinch ? (thumb && fingers >= 1)
-                                                                : ((thumb || palm) && fingers >= 2);
-  if (!held) {
+  const bool hook = !type.palm && std::find(type.active_fingers.begin(), type.active_fingers.end(), 1) == type.active_fingers.end();
+  return !type.holds ? (all_active && (!type.palm || palm))
+         : bimanual ? (palm || static_cast<int>(record.touching_fingers.size()) >= 2)
+         : hook ? fingers >= 2
+         : type.reference == GraspReference::Pinch ? (thumb && fingers >= 1)
+                                                    : ((thumb || palm) && fingers >= 2);
+}
+
+void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object_id, const std::string& part, const GraspType& type) {
+  const JointId wrist = ctx.actor.body->joint(std::string(1, hand.side) + "_radiocarpal");
+  ctx.world.attach(object_id, ctx.actor.index, wrist, *ctx.actor.state);
+  hand.held = object_id;
+  hand.held_part = part;
+  hand.grasp_type = type.name;
+  hand.hold = ctx.actor.motor->start(std::make_unique<HoldProgram>("hold " + ctx.world.object_name(object_id),
+                                                                   detail::finger_dofs(hand)),
+                                     ctx.motor());
+}
+
+}  // namespace detail
+
+void GraspBehavior::finish(BehaviorContext& ctx) {
+  // Every finger has stopped: which ones touch the object?
+  Hand& hand = ctx.actor.hand(p_.side);
+  GraspRecord record = detail::grasp_record(ctx, hand, object_, p_.part, type_, p_.bimanual);
+  record.active_fingers.clear();
+  for (const auto& [f, id] : fingers_) record.active_fingers.push_back(f);
+  const bool palm = std::any_of(record.contacts.begin(), record.contacts.end(), [](const GraspContact& g) { return g.finger == 0; });
+  if (!detail::holds(record, type_, p_.bimanual)) {
     ctx.actor.grasps.push_back(record);
     return fail(ctx, OutcomeKind::ClosedOnNothing,
                 "the hand closed with " + std::to_string(record.touching_fingers.size()) + " finger(s)" +
                     (palm ? " and the palm" : "") + " on '" + p_.object + "': not enough to hold it");
   }
-  if (!type_.holds) {  // pressed or pushed on: touching, not holding
-    ctx.actor.grasps.push_back(record);
-    return succeed(ctx);
-  }
-  const JointId wrist = ctx.actor.body->joint(std::string(1, p_.side) + "_radiocarpal");
-  ctx.world.attach(object_, ctx.actor.index, wrist, *ctx.actor.state);
-  hand.held = object_;
-  hand.held_part = p_.part;
-  hand.grasp_type = p_.type;
-  hand.hold = ctx.actor.motor->start(std::make_unique<HoldProgram>("hold " + p_.object, detail::finger_dofs(hand)),
-                                     ctx.motor());
+  if (type_.holds) detail::take_hold(ctx, hand, object_, p_.part, type_);  // pressed or pushed on: touching, not holding
   ctx.actor.grasps.push_back(record);
   succeed(ctx);
 }

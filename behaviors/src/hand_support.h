@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "prehend/behaviors/behavior.h"
+#include "prehend/behaviors/grasp_types.h"
 
 namespace prehend::detail {
 
@@ -34,5 +35,14 @@ inline std::array<SensorId, 4> finger_sensors(const Hand& hand, int f) {
 
 /// The palm's sensor (the hand's last).
 inline SensorId palm_sensor(const Hand& hand) { return hand.first_sensor + 20; }
+
+/// What the hand touches of the object now, for the report and the grasp's
+/// quality (grasp.cpp).
+GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object, const std::string& part,
+                         const GraspType& type, bool bimanual);
+/// Whether those contacts hold the object for this type.
+bool holds(const GraspRecord& record, const GraspType& type, bool bimanual);
+/// Attaches the object to the hand and holds the fingers where they are.
+void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object, const std::string& part, const GraspType& type);
 
 }  // namespace prehend::detail

@@ -38,6 +38,12 @@ const std::vector<BehaviorSpec>& registry() {
         {"approach", K::Length, false, "8cm", "distance of the pre-grasp pose along the approach"}}},
       {"grasp", "close the grasp type's fingers until they touch; then the object is held",
        {object, part, hand, type, task, duration("0.8s", "of a finger's whole closing path")}},
+      {"posture", "grasp with a posture from point pairs (paper 002 §4): the palm on one point of the object, a finger's pad on another",
+       {object, hand, {"type", K::GraspType, false, "medium-wrap", "grasp type whose closing paths are the natural grasping motion"},
+        {"palm_target", K::Vector, true, "", "x y z in the world (lengths): where the palm goes"},
+        {"finger", K::Finger, false, "index", "the active finger: index, middle, ring or little"},
+        {"finger_target", K::Vector, true, "", "x y z in the world (lengths): where its pad goes"},
+        duration("1.2s", "of the reach")}},
       {"lift", "raise the held object", {hand, {"height", K::Length, false, "10cm", "how high"}, duration("1s", "")}},
       {"move", "carry the held object by an offset",
        {hand, {"offset", K::Vector, true, "", "x y z in the world (lengths)"}, duration("1.5s", "")}},
@@ -214,6 +220,11 @@ class PlanParser {
     // The automatic grasp choice (paper 001 §4.2), when the type or the hand
     // is left to it: both follow from the part, the mass and this hand.
     std::optional<GraspChoice> choice;
+    if (n.params.count("finger")) {
+      const std::string& f = n.params.at("finger").text;
+      if (f != "index" && f != "middle" && f != "ring" && f != "little")
+        r_.fail(e, "attribute 'finger' must be index, middle, ring or little, got '" + f + "'");
+    }
     if (n.params.count("task")) {
       const std::string& task = n.params.at("task").text;
       if (task != "any" && task != "power" && task != "precision")
@@ -331,6 +342,7 @@ const char* xsd_type(ParamKind k) {
     case ParamKind::Vector: return "vector";
     case ParamKind::Hand: return "hand";
     case ParamKind::Task: return "task";
+    case ParamKind::Finger: return "finger";
     default: return "xs:string";
   }
 }
@@ -366,6 +378,9 @@ std::string plan_schema() {
   x += "  <xs:simpleType name=\"hand\">\n    <xs:restriction base=\"xs:string\">\n"
        "      <xs:enumeration value=\"right\"/>\n      <xs:enumeration value=\"left\"/>\n"
        "      <xs:enumeration value=\"both\"/>\n      <xs:enumeration value=\"auto\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+  x += "  <xs:simpleType name=\"finger\">\n    <xs:restriction base=\"xs:string\">\n"
+       "      <xs:enumeration value=\"index\"/>\n      <xs:enumeration value=\"middle\"/>\n"
+       "      <xs:enumeration value=\"ring\"/>\n      <xs:enumeration value=\"little\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
   x += "  <xs:simpleType name=\"task\">\n    <xs:restriction base=\"xs:string\">\n"
        "      <xs:enumeration value=\"any\"/>\n      <xs:enumeration value=\"power\"/>\n"
        "      <xs:enumeration value=\"precision\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";

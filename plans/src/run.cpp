@@ -25,6 +25,13 @@ std::unique_ptr<Behavior> make_behavior(const PlanNode& n) {
     return std::make_unique<GraspBehavior>(GraspBehavior::Params{n.param("object").text, n.param("part").text, side_of(n),
                                                                  n.param("type").text, d("duration"),
                                                                  n.params.count("bimanual") > 0});
+  if (e == "posture") {
+    const std::string& f = n.param("finger").text;
+    const int finger = f == "middle" ? 3 : f == "ring" ? 4 : f == "little" ? 5 : 2;
+    return std::make_unique<PostureBehavior>(PostureBehavior::Params{n.param("object").text, side_of(n), n.param("type").text,
+                                                                     n.param("palm_target").vector, finger,
+                                                                     n.param("finger_target").vector, d("duration")});
+  }
   if (e == "lift")
     return std::make_unique<CarryBehavior>("lift", CarryBehavior::Params{side_of(n), Eigen::Vector3d(0, d("height"), 0), d("duration")});
   if (e == "move")

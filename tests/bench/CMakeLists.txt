@@ -43,3 +43,10 @@ add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE prehend::plans benchmark::benchmark)
 add_test(NAME bench.sweep_smoke COMMAND sweep_bench --benchmark_filter=BM_Sweep/2/)
 set_tests_properties(bench.sweep_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Sweep/2")
+
+# Grasp posture generation from point pairs plus its evaluation.
+add_executable(posture_bench posture_bench.cpp)
+target_link_libraries(posture_bench PRIVATE prehend::plans benchmark::benchmark)
+target_compile_definitions(posture_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench.posture_smoke COMMAND posture_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.posture_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_PostureAndEvaluation")

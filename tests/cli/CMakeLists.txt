@@ -97,3 +97,12 @@ prehend_cli_test(export_bad_naming 2 "--naming: .*not in" export ${GLASS_OUT} --
 # A small sweep: two hands, two products.
 prehend_cli_test(sweep_small 0 "hand \\(mm\\) +product.*170 +cylinder_60 .*200 +prism_75 .*wrote .*sweep.csv, .*sweep.svg and 4 scenes" sweep --out ${CMAKE_CURRENT_BINARY_DIR}/out_sweep --hand-length 0.17 --hand-length 0.20 --product cylinder:60 --product prism:75)
 prehend_cli_test(sweep_bad_product 2 "error: --product must be cylinder:MM, prism:MM \\(5 .. 400 mm\\) or paper, got 'cone:50'" sweep --out ${CMAKE_CURRENT_BINARY_DIR}/out_sweep_bad --product cone:50)
+
+# Grasp posture from point pairs (paper 002 §4): success on the glass, and a bad finger.
+prehend_cli_test(posture_glass 0 "glass: success \\(finger 2 on its target.*force closure.*wrote .*posture.json" posture
+  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/kitchen.xml --object glass --palm-target=-0.2135,0.96,0.30
+  --finger index --finger-target=-0.151,0.98,0.3168 --out ${CMAKE_CURRENT_BINARY_DIR}/out_posture)
+prehend_cli_test(posture_bad_finger 2 "unknown finger 'toe'" posture
+  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/kitchen.xml --object glass --palm-target=-0.2135,0.96,0.30
+  --finger toe --finger-target=-0.151,0.98,0.3168)
+prehend_cli_test(taxonomy_lists_types 0 "medium-wrap \\(cylindrical\\) +power +prismatic +palm.*button-press" taxonomy)

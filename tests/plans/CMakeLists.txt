@@ -1,5 +1,5 @@
 find_package(tinyxml2 REQUIRED)
-add_executable(plans_tests units_test.cpp scene_file_test.cpp plan_test.cpp robustness_test.cpp saved_run_test.cpp sweep_test.cpp grasp_choice_test.cpp)
+add_executable(plans_tests units_test.cpp scene_file_test.cpp plan_test.cpp robustness_test.cpp saved_run_test.cpp sweep_test.cpp grasp_choice_test.cpp posture_generation_test.cpp)
 target_link_libraries(plans_tests PRIVATE prehend::plans tinyxml2::tinyxml2 GTest::gtest_main)
 target_compile_definitions(plans_tests PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plans_tests DISCOVERY_TIMEOUT 30)

@@ -67,6 +67,33 @@ class GraspBehavior : public Behavior {
   ProgramId palm_in_ = -1, thumb_open_ = -1;
 };
 
+/// Grasps with a posture generated from point pairs (paper 002 §4): the palm
+/// on one product point, the active finger's pad on another. The arm takes
+/// the wrist there (through a pose 8 cm back along the palm's normal) while
+/// the fingers open and then take the generated posture; then the object is
+/// held. Fails with paper 002's outcomes (cannot reach the target point,
+/// reaches it but collides), or "cannot reach" when the arm cannot get there.
+class PostureBehavior : public Behavior {
+ public:
+  struct Params {
+    std::string object;
+    char side = 'r';
+    std::string type = "medium-wrap";  ///< its closing paths are the natural grasping motion
+    Eigen::Vector3d palm_target = Eigen::Vector3d::Zero();    ///< world (m)
+    int finger = 2;                                            ///< the active finger, 2 index .. 5 little
+    Eigen::Vector3d finger_target = Eigen::Vector3d::Zero();  ///< world (m)
+    double duration = 1.2;                                     ///< s of the reach
+  };
+  explicit PostureBehavior(Params p) : Behavior("posture"), p_(std::move(p)) {}
+
+ private:
+  void on_start(BehaviorContext& ctx) override;
+  void on_update(BehaviorContext& ctx) override;
+  Params p_;
+  ObjectId object_ = -1;
+  ProgramId reach_ = -1, fingers_ = -1;
+};
+
 /// Carries the held object by an offset (lift: straight up), keeping the
 /// hand's orientation.
 class CarryBehavior : public Behavior {

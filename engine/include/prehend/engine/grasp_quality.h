@@ -6,8 +6,12 @@
 // project's shared notes) so the numbers compare with the most used grasp
 // simulator: an L-edged friction pyramid per contact whose edge forces have a
 // unit normal component, torques about the centre of mass divided by the
-// object's maximum radius, and the "L1" wrench space = the convex hull of all
-// edge wrenches (computed with qhull in 6-D).
+// object's maximum radius, and either wrench space GraspIt offers:
+//  - "L1": the convex hull of all edge wrenches (the contacts' normal forces
+//    sum to at most 1);
+//  - "L-infinity": the Minkowski sum over contacts of the hull of the origin
+//    and that contact's edge wrenches (each normal force at most 1).
+// docs/grasp-quality.md describes both and what each costs.
 
 #include <Eigen/Core>
 
@@ -22,10 +26,40 @@ struct WrenchContact {
   int edges = 8;             ///< sides of the friction pyramid
 };
 
+/// A wrench (force; torque / torque scale).
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+enum class WrenchSpace {
+  L1,    ///< hull of all edge wrenches (GraspIt's L1GWS)
+  LInf,  ///< Minkowski sum of each contact's hull of {0} and its edge wrenches (GraspIt's LInfGWS)
+};
+
+/// How the wrench space's hull is found.
+enum class HullMethod {
+  /// Built from support points only, as far as the answer needs: the facet
+  /// nearest the origin for epsilon, all of it for the volume (qhull takes
+  /// over if rounding defeats it).
+  SupportPoints,
+  /// qhull's whole hull (option Qt) of all edge wrenches, or of the
+  /// Minkowski sum pruned to its vertices after each contact: GraspIt's way,
+  /// the reference the other is tested against. L-infinity only for a few
+  /// contacts (its vertex count grows about 5x a contact).
+  Qhull,
+};
+
+struct GraspQualityOptions {
+  WrenchSpace space = WrenchSpace::L1;
+  /// The volume needs the whole hull (16 contacts x 8 edges: ~13,800 facets
+  /// in L1, some 10 ms; epsilon alone ~1 ms). The L-infinity volume is
+  /// within reach for about 4 frictional contacts: more is an InputError.
+  bool volume = true;
+  HullMethod method = HullMethod::SupportPoints;
+};
+
 struct GraspQuality {
   bool force_closure = false;
   double epsilon = 0.0;  ///< 0 unless force closure
-  double volume = 0.0;   ///< 6-D volume of the wrench space hull (0 when it is flat)
+  double volume = 0.0;   ///< 6-D volume of the wrench space hull (0 when it is flat, or not asked for)
   int dimension = 0;     ///< of the wrench space: 6 for a full hull
 };
 
@@ -34,9 +68,22 @@ struct GraspQuality {
 /// f_j = n + mu (cos(2 pi j / L) t1 + sin(2 pi j / L) t2).
 std::vector<Eigen::Vector3d> friction_edges(const WrenchContact& c);
 
-/// Force closure, epsilon and volume of the L1 grasp wrench space. Torques
-/// are (p - centre_of_mass) x f / torque_scale. Degenerate input (no
-/// contacts, a flat hull) gives not force-closure and zeros, never an error.
+/// Each contact's edge wrenches (f_j; (p - centre_of_mass) x f_j / torque_scale).
+std::vector<std::vector<Wrench>> contact_wrenches(const std::vector<WrenchContact>& contacts,
+                                                  const Eigen::Vector3d& centre_of_mass, double torque_scale);
+
+/// Force closure, epsilon and (if asked) volume of the wrench space of the
+/// given per-contact edge wrenches. Degenerate input (no wrenches, a flat
+/// space) gives not force-closure and zeros, never an error; the only error
+/// is an L-infinity volume out of reach (InputError).
+GraspQuality evaluate_wrench_space(const std::vector<std::vector<Wrench>>& contact_wrenches,
+                                   const GraspQualityOptions& options);
+
+/// evaluate_wrench_space of contact_wrenches().
+GraspQuality evaluate_grasp(const std::vector<WrenchContact>& contacts, const Eigen::Vector3d& centre_of_mass,
+                            double torque_scale, const GraspQualityOptions& options);
+
+/// L1, with the volume: evaluate_grasp(..., GraspQualityOptions{}).
 GraspQuality evaluate_grasp(const std::vector<WrenchContact>& contacts, const Eigen::Vector3d& centre_of_mass,
                             double torque_scale);
 

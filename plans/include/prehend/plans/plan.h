@@ -19,7 +19,7 @@ namespace prehend {
 
 inline constexpr int kPlanFormatVersion = 1;
 
-enum class ParamKind { Object, Part, Hand, GraspType, Task, Length, Duration, Vector };
+enum class ParamKind { Object, Part, Hand, GraspType, Task, Finger, Length, Duration, Vector };
 
 struct ParamSpec {
   std::string name;
