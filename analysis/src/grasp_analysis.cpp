@@ -446,6 +446,8 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     for (const SegmentContact& c : a.contacts) scatter += c.normal_hand * c.normal_hand.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+    // Normals all (nearly) parallel, as on a flat face: no circle to fit.
+    const bool curved = eigen.eigenvalues()(1) > 0.01 * eigen.eigenvalues()(2);
     const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
     Eigen::MatrixXd A(2 * a.contacts.size(), 3);
     Eigen::VectorXd b(2 * a.contacts.size());
@@ -457,7 +459,7 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
       b(2 * i + 1) = c.point_hand.dot(e2);
     }
     const Eigen::Vector3d x = A.colPivHouseholderQr().solve(b);
-    if (x(2) > 0) a.fitted_diameter = 2.0 * x(2);
+    if (curved && x(2) > 0) a.fitted_diameter = 2.0 * x(2);
   }
 
   // 7. Concept level (paper 000 §4.3): the contact web first (who touches:
@@ -472,6 +474,11 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   if (palm && !thumb && n == 0) {
     type = "platform-push";
     a.rule = "only the palm touches: a flat push";
+  } else if (palm && a.opposition == "none") {
+    // Nothing opposes the palm: the hand pushes, it does not clamp (§4.3:
+    // prehensile or not).
+    type = "platform-push";
+    a.rule = "the palm and the fingers push the same way, nothing opposes them: a flat push";
   } else if (!palm && !thumb && n == 1 && touches(2)) {
     type = "button-press";
     a.rule = "only the index touches";

@@ -7,6 +7,10 @@
 #include <numbers>
 
 #include "prehend/analysis/glove_mapping.h"
+#include "prehend/behaviors/grasp_types.h"
+#include "prehend/engine/collision_world.h"
+#include "prehend/engine/hand_sensors.h"
+#include "prehend/plans/scene_file.h"
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/kinematics.h"
 #include "prehend/engine/recording.h"
@@ -128,6 +132,146 @@ SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir
   forward_kinematics(r.body, state);
   g.world_from_wrist = state.world_from_joint[r.body.joint("r_radiocarpal")];
   if (!r.grasps.empty()) g.touching_fingers = r.grasps.back().touching_fingers;
+  return g;
+}
+
+bool is_placed_grasp_type(const std::string& type) {
+  return type == "platform-push" || type == "button-press" || type == "hook";
+}
+
+SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::string& dir) {
+  if (!is_placed_grasp_type(c.grasp_type))
+    throw InputError("synthesis: '" + c.grasp_type + "' is made by a plan run (synthesize_grasp), not placed");
+  SynthesizedGrasp g;
+  g.what = c;
+  const Measurements m = measurements_for_hand_length(c.hand_length);
+  const Body body = make_body(m);
+  const GraspType& type = find_grasp_type(c.grasp_type);
+  const HandPostures postures = hand_postures(body, 'r', type);
+  const HandDofs h = hand_dofs(body, 'r');
+  BodyState state(body);
+  state.q.setZero();
+  for (int k = 0; k < 20; ++k) state.q[h.finger[k]] = postures.preshape[k];
+  body.constrain(state.q);
+  // The wrist frame (right hand: fingers -Y, palm +X, thumb side +Z) in
+  // front of the right shoulder: palm down and fingers forward for the push
+  // and the press; palm forward and fingers up for the hook.
+  Eigen::Matrix3d world_from_wrist_rotation;
+  if (c.grasp_type == "hook") {
+    world_from_wrist_rotation.col(0) = Eigen::Vector3d::UnitZ();
+    world_from_wrist_rotation.col(1) = -Eigen::Vector3d::UnitY();
+  } else {
+    world_from_wrist_rotation.col(0) = -Eigen::Vector3d::UnitY();
+    world_from_wrist_rotation.col(1) = -Eigen::Vector3d::UnitZ();
+  }
+  world_from_wrist_rotation.col(2) = world_from_wrist_rotation.col(0).cross(world_from_wrist_rotation.col(1));
+  g.world_from_wrist = Eigen::Isometry3d::Identity();
+  g.world_from_wrist.linear() = world_from_wrist_rotation;
+  g.world_from_wrist.translation() = Eigen::Vector3d(-0.18 * m.stature / kStature, 1.05, 0.30);
+  const JointId wrist = body.joint("r_radiocarpal");
+  forward_kinematics(body, state);
+  state.world_from_body = g.world_from_wrist * state.world_from_joint[wrist].inverse();
+  forward_kinematics(body, state);
+  if (c.grasp_type == "button-press") {  // the press ends in the closed posture
+    for (int k = 0; k < 20; ++k) state.q[h.finger[k]] = postures.closed[k];
+    body.constrain(state.q);
+    forward_kinematics(body, state);
+  }
+
+  // The object against the hand, 0.5 mm into it (within the tolerance).
+  const std::vector<SensorDef> layout = hand_sensor_layout(body, 'r');
+  auto sensor_world = [&](const std::string& name, double* radius) {
+    for (const SensorDef& s : layout)
+      if (s.name == name) {
+        *radius = s.radius;
+        return Eigen::Vector3d(world_point(state, s.joint, s.joint_point));
+      }
+    throw InputError("synthesis: no sensor '" + name + "'");
+  };
+  std::string pose, shape;
+  if (c.grasp_type == "platform-push") {
+    double r = 0;
+    const Eigen::Vector3d palm = sensor_world("r_palm", &r);
+    const double top = palm.y() - r + 0.0005, height = 0.20;
+    pose = "<pose position=\"" + fmt("%.6f", palm.x()) + " " + fmt("%.6f", top - height / 2) + " " + fmt("%.6f", palm.z() + 0.05) + "\"/>";
+    shape = "<box size=\"0.300000 " + fmt("%.6f", height) + " 0.300000\"/>";
+  } else if (c.grasp_type == "button-press") {
+    double r = 0;
+    const Eigen::Vector3d tip = sensor_world("r_fingertip_2", &r);
+    const double front = tip.z() + r - 0.0005, depth = 0.008;
+    pose = "<pose position=\"" + fmt("%.6f", tip.x()) + " " + fmt("%.6f", tip.y()) + " " + fmt("%.6f", front + depth / 2) + "\" rotation=\"90 0 0\"/>";
+    shape = "<cylinder radius=\"0.010000\" height=\"" + fmt("%.6f", depth) + "\"/>";
+  } else {  // hook: a bar across the proximal phalanges near the PIPs, clear of them and beyond the thumb's reach
+    const Eigen::Vector3d mcp = state.world_from_joint[body.joint("r_metacarpophalangeal_3")].translation();
+    const Eigen::Vector3d pip = state.world_from_joint[body.joint("r_carpal_proximal_interphalangeal_3")].translation();
+    const double bar = 0.012;
+    const Eigen::Vector3d at = 0.2 * mcp + 0.8 * pip + world_from_wrist_rotation.col(0) * (body.segment_radius(body.joint("r_metacarpophalangeal_3")) + bar + 0.003);
+    pose = "<pose position=\"" + fmt("%.6f", at.x()) + " " + fmt("%.6f", at.y()) + " " + fmt("%.6f", at.z()) + "\" rotation=\"0 0 90\"/>";
+    shape = "<cylinder radius=\"" + fmt("%.6f", bar) + "\" height=\"0.300000\"/>";
+  }
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  xml += "<!-- Generated by prehend's glove synthesis (analysis/src/synthesis.cpp): a placed " + c.grasp_type + ". -->\n";
+  xml += "<scene version=\"1\" name=\"glove\" tolerance=\"2mm\">\n";
+  xml += "  <object name=\"" + c.object + "\" mass=\"2kg\" friction=\"0.8\" fixed=\"true\">\n    " + pose + shape + "\n  </object>\n";
+  xml += "  <human name=\"subject\" stature=\"" + fmt("%.6f", m.stature);
+  xml += "\" hand_length=\"" + fmt("%.6f", m.hand_length);
+  xml += "\" hand_breadth=\"" + fmt("%.6f", m.hand_breadth) + "\">\n";
+  xml += "    <pose position=\"0 0 0\" facing=\"0\"/>\n  </human>\n</scene>\n";
+  std::filesystem::create_directories(dir);
+  const std::string name = c.grasp_type + "_" + c.object + "_hand" + fmt("%.0f", c.hand_length * 1000);
+  g.scene_file = (std::filesystem::path(dir) / (name + ".xml")).string();
+  write_file_atomically(g.scene_file, xml);
+  const Scene scene = load_scene(g.scene_file);
+
+  // Close each active finger along its path until it touches.
+  CollisionWorld world(scene);
+  const SensorId first = world.add_sensors(0, layout);
+  const ObjectId object = world.object_id(c.object);
+  const std::vector<std::string> chains = finger_chain_names('r');
+  auto touches = [&](int finger) {
+    std::vector<SensorId> ids;
+    for (int i = 0; i < static_cast<int>(layout.size()); ++i)
+      if (layout[i].finger == finger) ids.push_back(first + i);
+    std::vector<SensorContact> out;
+    world.query(ids, state, out);
+    for (const SensorContact& contact : out)
+      if (contact.object == object) return true;
+    return false;
+  };
+  if (c.grasp_type != "button-press")
+    for (int f : type.active_fingers) {
+      auto set = [&](double s) {
+        for (int k = 4 * (f - 1); k < 4 * f; ++k)
+          state.q[h.finger[k]] = postures.preshape[k] + s * (postures.closed[k] - postures.preshape[k]);
+        body.constrain(state.q);
+        update_subtree(body, body.chain(chains[f - 1]).joints.front(), state);
+      };
+      double apart = 0.0, touching = -1.0;
+      for (double s = 0.0; s <= 1.0 + 1e-12; s += 0.02) {
+        set(s);
+        if (touches(f)) {
+          touching = s;
+          break;
+        }
+        apart = s;
+      }
+      if (touching < 0) continue;  // closed on nothing: the finger ends its path
+      for (int it = 0; it < 10 && touching > 0; ++it) {
+        const double mid = 0.5 * (apart + touching);
+        set(mid);
+        (touches(f) ? touching : apart) = mid;
+      }
+      set(touching);
+    }
+  world.update_human(0, state);
+  world.detect();
+  for (int f = 0; f <= 5; ++f)
+    if (f > 0 && touches(f)) g.touching_fingers.push_back(f);
+  bool any = !g.touching_fingers.empty();
+  for (const SensorContact& contact : world.contacts()) any = any || contact.object == object;
+  g.success = any;
+  if (!any) g.failure = name + ": the placed hand touches nothing";
+  g.q_held = state.q;
   return g;
 }
 

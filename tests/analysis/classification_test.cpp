@@ -53,6 +53,9 @@ const std::vector<Synthesised>& grasps() {
         {"thumb-2-finger", "plate", "box", {0.060, 0.050, 0.012}},
         {"thumb-3-finger", "bar", "box", {0.080, 0.050, 0.020}},
         {"thumb-4-finger", "bar", "box", {0.140, 0.050, 0.020}},
+        {"platform-push", "slab", "box", {0, 0, 0}},
+        {"button-press", "button", "cylinder", {0, 0, 0}},
+        {"hook", "rail", "cylinder", {0, 0, 0}},
     };
     std::vector<Synthesised> out;
     for (double hand : {0.170, 0.189, 0.210})
@@ -63,7 +66,7 @@ const std::vector<Synthesised>& grasps() {
         c.shape = o.shape;
         c.size = o.size;
         c.hand_length = hand;
-        SynthesizedGrasp g = synthesize_grasp(c, synthesis_dir());
+        SynthesizedGrasp g = is_placed_grasp_type(o.type) ? synthesize_placed_grasp(c, synthesis_dir()) : synthesize_grasp(c, synthesis_dir());
         if (!g.success) {
           std::printf("  (no synthesis: %s on %s, hand %.3f m: %s)\n", o.type, o.name, hand, g.failure.c_str());
           continue;

@@ -106,3 +106,10 @@ prehend_cli_test(posture_bad_finger 2 "unknown finger 'toe'" posture
   --scene ${PROJECT_SOURCE_DIR}/assets/scenes/kitchen.xml --object glass --palm-target=-0.2135,0.96,0.30
   --finger toe --finger-target=-0.151,0.98,0.3168)
 prehend_cli_test(taxonomy_lists_types 0 "medium-wrap \\(cylindrical\\) +power +prismatic +palm.*button-press" taxonomy)
+
+# Glove grasp analysis (docs/glove-analysis.md): a recorded medium wrap on a can, and a broken recording.
+prehend_cli_test(analyze_can 0 "medium-wrap grasp of 'can' part 'whole' \\(power, prehensile.*rule: palm opposition" analyze
+  ${PROJECT_SOURCE_DIR}/tests/data/glove/medium_wrap_can.csv --scene ${PROJECT_SOURCE_DIR}/tests/data/glove/can_scene.xml
+  --object can --calibration ${PROJECT_SOURCE_DIR}/tests/data/glove/calibration.csv --out ${CMAKE_CURRENT_BINARY_DIR}/out_analyze)
+prehend_cli_test(analyze_missing 2 "error: .*nope.csv" analyze nope.csv --scene ${PROJECT_SOURCE_DIR}/tests/data/glove/can_scene.xml
+  --object can --out ${CMAKE_CURRENT_BINARY_DIR}/out_analyze_missing)

@@ -48,6 +48,17 @@ struct SynthesizedGrasp {
 /// Writes the scene into `dir` and runs "reach, grasp" with the case's type.
 SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir);
 
+/// The grasps the reach planner cannot set up on a free object (platform
+/// push, button press, hook) made directly: the right hand's wrist frame
+/// placed at a pose in front of the shoulder, the type's pre-shape set
+/// (hand_postures()), a fixed object put against the hand (a slab under the
+/// palm, a button at the index fingertip, a bar across the proximal
+/// phalanges; `size` is ignored), and each active finger closed along its
+/// closing path until a segment touches (first touch to 1/1000 of the path,
+/// as the finger programs stop). Throws InputError for other types.
+SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::string& dir);
+bool is_placed_grasp_type(const std::string& type);
+
 /// What goes wrong on purpose, for recordings that must be rejected.
 enum class GloveFault {
   None,
