@@ -318,8 +318,80 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
 
 }  // namespace
 
+// A press (the button press: the taxonomy's pinch frame that meets nothing):
+// the index fingertip onto the middle of the part's outer face, the finger
+// pointing into it along the part's axis, the hand rolled about that axis
+// (paper 001 §4.3: the hand reference is the fingertip).
+std::vector<GraspTarget> press_candidates(const Body& body, const BodyState& state, char side, const SceneObject& object,
+                                          const GraspPart& part, const GraspType& type) {
+  const HandPostures postures = hand_postures(body, side, type);
+  BodyState closed(body);
+  const auto names = finger_chain_names(side);
+  std::size_t k = 0;
+  for (const std::string& n : names)
+    for (DofId d : body.chain(n).dofs) closed.q[d] = postures.closed[k++];
+  body.constrain(closed.q);
+  forward_kinematics(body, closed);
+  const Chain& index = body.chain(names[1]);
+  const Eigen::Isometry3d wrist_from_body = closed.world_from_joint[body.chain(std::string(1, side) + "_arm").tip].inverse();
+  const Eigen::Vector3d tip = wrist_from_body * world_point(closed, index.tip, index.tip_point);
+  const Eigen::Vector3d base = wrist_from_body * closed.world_from_joint[index.joints.front()].translation();
+  // The tool frame: y along the distal index (where it presses), x across.
+  const Eigen::Vector3d ah = (tip - base).normalized();
+  const Eigen::Vector3d ph = (Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(ah) * ah).normalized();
+  Eigen::Isometry3d wrist_from_tool = Eigen::Isometry3d::Identity();
+  wrist_from_tool.translation() = tip;
+  wrist_from_tool.linear().col(0) = ph;
+  wrist_from_tool.linear().col(1) = ah;
+  wrist_from_tool.linear().col(2) = ph.cross(ah);
+
+  // The part's outer face: the end of its axis (a box: its axis nearest the
+  // way from the object's centre to the part) that faces away from the object.
+  const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
+  const Eigen::Vector3d centre = world_from_part.translation();
+  const Eigen::Vector3d from_object = centre - object.world_from_object * object.local_bounds().center();
+  Eigen::Vector3d outward = world_from_part.linear().col(1);
+  if (part.primitive.kind == PrimitiveKind::Box) {
+    int best = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(world_from_part.linear().col(a).dot(from_object)) > std::abs(world_from_part.linear().col(best).dot(from_object))) best = a;
+    outward = world_from_part.linear().col(best);
+  }
+  if (outward.dot(from_object) < 0) outward = -outward;
+  const Eigen::Vector3d face = centre + support_distance(part.primitive, world_from_part.linear().transpose() * outward) * outward;
+  const Eigen::Vector3d approach = -outward;
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d ref = up - up.dot(approach) * approach;
+  if (ref.norm() < 1e-6) ref = approach.unitOrthogonal();
+  ref.normalize();
+  std::vector<GraspTarget> out;
+  for (int i = 0; i < 12; ++i) {
+    const double roll = i * 30.0 * kDeg;
+    const Eigen::Vector3d across = Eigen::AngleAxisd(roll, approach) * ref;
+    Eigen::Matrix3d r;
+    r.col(0) = across;
+    r.col(1) = approach;
+    r.col(2) = across.cross(approach);
+    GraspTarget t;
+    t.wrist_from_tool = wrist_from_tool;
+    t.world_from_tool = Eigen::Isometry3d::Identity();
+    t.world_from_tool.linear() = r;
+    t.world_from_tool.translation() = face + 0.001 * approach;  // a millimetre in: the press
+    t.approach = approach;
+    t.pinch = true;
+    t.across = across;
+    // Thumb side up (the hand's back outwards), then the nearest rolls.
+    t.cost = std::acos(std::clamp(across.dot(ref), -1.0, 1.0));
+    out.push_back(std::move(t));
+  }
+  (void)state;
+  return most_natural_first(std::move(out));
+}
+
 std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
                                           const SceneObject& object, const GraspPart& part, const GraspType& type) {
+  if (type.reference == GraspReference::Pinch && type.meets == PinchMeets::None)
+    return press_candidates(body, state, side, object, part, type);
   return type.reference == GraspReference::Pinch ? pinch_candidates(body, state, side, object, part, type)
                                                  : palm_candidates(body, state, side, object, part, type);
 }
