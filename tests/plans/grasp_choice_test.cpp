@@ -259,7 +259,8 @@ INSTANTIATE_TEST_SUITE_P(
                       AutoExample{"take_mug.xml", "medium-wrap", {'l'}}, AutoExample{"take_bottle.xml", "medium-wrap", {'l'}},
                       AutoExample{"pinch_pen.xml", "thumb-index-pinch", {'r'}},
                       AutoExample{"take_hammer.xml", "small-diameter-wrap", {'r'}},
-                      AutoExample{"carry_box.xml", "large-diameter-wrap", {'r', 'l'}}),
+                      AutoExample{"carry_box.xml", "large-diameter-wrap", {'r', 'l'}},
+                      AutoExample{"press_button.xml", "button-press", {'r'}}),
     [](const auto& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));
