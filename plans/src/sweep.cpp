@@ -74,6 +74,7 @@ void run_cell(SweepCell& c, const std::string& grasp_type, const std::string& di
     c.epsilon = g.epsilon;
     c.volume = g.volume;
     c.touching_fingers = g.touching_fingers;
+    c.grasp_type = g.type;  // the one chosen, when the sweep asked for "auto"
   }
 }
 
