@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "cli_support.h"
@@ -16,6 +15,7 @@
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/grasp_quality.h"
 #include "prehend/engine/hand_sensors.h"
+#include "prehend/engine/recording.h"
 #include "prehend/plans/scene_file.h"
 
 namespace prehend::cli {
@@ -27,22 +27,10 @@ struct PostureOptions {
   bool no_perturbation = false, render = false;
 };
 
-int finger_number(const std::string& name) {
-  static const char* kNames[] = {"thumb", "index", "middle", "ring", "little"};
-  for (int i = 0; i < 5; ++i)
-    if (name == kNames[i] || name == std::to_string(i + 1)) return i + 1;
-  throw InputError("unknown finger '" + name + "' (thumb, index, middle, ring, little or 1-5)");
-}
-
-// The object's largest radius from the centre of its bounds: GraspIt's torque scale.
-double torque_scale(const SceneObject& o) {
-  const Eigen::Vector3d c = o.local_bounds().center();
-  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&o.shape)) {
-    double r = 0.0;
-    for (const Eigen::Vector3d& v : (*mesh)->vertices) r = std::max(r, (v - c).norm());
-    return std::max(r, 1e-6);
-  }
-  return std::max(std::get<Primitive>(o.shape).max_radius(), 1e-6);
+int finger_of(const std::string& name, const char* option) {
+  const int f = finger_number(name);
+  if (f == 0) throw InputError(std::string(option) + ": unknown finger '" + name + "' (thumb, index, middle, ring, little or 1-5)");
+  return f;
 }
 
 }  // namespace
@@ -74,13 +62,13 @@ Action add_posture_command(CLI::App& app) {
     req.side = o->hand == "left" ? 'l' : 'r';
     req.type = o->type;
     req.palm_target = parse_triple(o->palm_target, false, "--palm-target");
-    req.active_finger = finger_number(o->finger);
+    req.active_finger = finger_of(o->finger, "--finger");
     req.active_target = parse_triple(o->finger_target, false, "--finger-target");
     req.maximise_contacts = !o->no_perturbation;
     if (!o->correct.empty()) {
       const auto colon = o->correct.find(':');
       if (colon == std::string::npos) throw InputError("--correct needs FINGER:X,Y,Z, got '" + o->correct + "'");
-      req.correction = std::make_pair(finger_number(o->correct.substr(0, colon)),
+      req.correction = std::make_pair(finger_of(o->correct.substr(0, colon), "--correct"),
                                       parse_triple(o->correct.substr(colon + 1), false, "--correct"));
     }
 
@@ -96,7 +84,7 @@ Action add_posture_command(CLI::App& app) {
     std::vector<WrenchContact> wrench;
     for (const SensorContact& s : g.contacts) wrench.push_back({s.point, s.normal, product->friction, 8});
     const Eigen::Vector3d com = product->world_from_object * product->local_bounds().center();
-    const GraspQuality q = evaluate_grasp(wrench, com, torque_scale(*product));
+    const GraspQuality q = evaluate_grasp(wrench, com, product->max_radius());
 
     std::printf("%s: %s (%s)\n", o->object.c_str(), to_string(g.outcome), g.reason.c_str());
     std::printf("  %zu contacts, %s (epsilon %.4f, volume %.3g)\n", g.contacts.size(),
@@ -123,13 +111,7 @@ Action add_posture_command(CLI::App& app) {
       j["quality"] = {{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", q.volume}};
       const std::filesystem::path dir(o->out);
       std::filesystem::create_directories(dir);
-      const std::filesystem::path tmp = dir / "posture.json.tmp";
-      {
-        std::ofstream f(tmp);
-        f << j.dump(2) << "\n";
-        if (!f) throw InputError("cannot write " + tmp.string());
-      }
-      std::filesystem::rename(tmp, dir / "posture.json");
+      write_file_atomically((dir / "posture.json").string(), j.dump(2) + "\n");
       if (o->render) {
         Recording rec;
         RecordedFrame frame;

@@ -117,20 +117,13 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
   const SceneObject& obj = ctx.scene.objects[object_id];
   const Eigen::Isometry3d pose = ctx.world.object_pose(object_id);
   const Eigen::AlignedBox3d local = obj.local_bounds();
-  double radius = 0.5 * local.sizes().norm();
-  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&obj.shape)) {
-    radius = 0.0;
-    for (const Eigen::Vector3d& v : (*mesh)->vertices) radius = std::max(radius, (v - local.center()).norm());
-  } else {
-    radius = std::get<Primitive>(obj.shape).max_radius();
-  }
   // A two-handed grasp is judged on both hands' contacts together.
   for (const SensorContact& c : ctx.world.contacts()) {
     const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
     if (c.object == object_id && (mine || bimanual)) record.wrench.push_back({c.point, c.normal, obj.friction, 8});
   }
   record.centre_of_mass = pose * local.center();
-  record.torque_scale = std::max(radius, 1e-6);
+  record.torque_scale = obj.max_radius();
   for (int f : type.active_fingers) record.active_fingers.push_back(f);
   return record;
 }

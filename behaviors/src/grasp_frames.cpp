@@ -54,9 +54,8 @@ std::string GraspTarget::describe() const {
 
 Eigen::Isometry3d palm_frame(const Body& body, char side) {
   const SensorDef palm = hand_sensor_layout(body, side).back();
-  const double normal = side == 'l' ? -1.0 : 1.0;
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = palm.joint_point + Eigen::Vector3d(normal * palm.radius, 0, 0);
+  t.translation() = palm.joint_point + palm.radius * palm_normal(side);
   return t;
 }
 
@@ -322,7 +321,7 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
 // the index fingertip onto the middle of the part's outer face, the finger
 // pointing into it along the part's axis, the hand rolled about that axis
 // (paper 001 §4.3: the hand reference is the fingertip).
-std::vector<GraspTarget> press_candidates(const Body& body, const BodyState& state, char side, const SceneObject& object,
+std::vector<GraspTarget> press_candidates(const Body& body, char side, const SceneObject& object,
                                           const GraspPart& part, const GraspType& type) {
   const HandPostures postures = hand_postures(body, side, type);
   BodyState closed(body);
@@ -384,14 +383,13 @@ std::vector<GraspTarget> press_candidates(const Body& body, const BodyState& sta
     t.cost = std::acos(std::clamp(across.dot(ref), -1.0, 1.0));
     out.push_back(std::move(t));
   }
-  (void)state;
   return most_natural_first(std::move(out));
 }
 
 std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
                                           const SceneObject& object, const GraspPart& part, const GraspType& type) {
   if (type.reference == GraspReference::Pinch && type.meets == PinchMeets::None)
-    return press_candidates(body, state, side, object, part, type);
+    return press_candidates(body, side, object, part, type);
   return type.reference == GraspReference::Pinch ? pinch_candidates(body, state, side, object, part, type)
                                                  : palm_candidates(body, state, side, object, part, type);
 }

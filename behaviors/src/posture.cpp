@@ -18,7 +18,7 @@ void PostureBehavior::on_start(BehaviorContext& ctx) {
   if (!ctx.scene.find_object(p_.object)) return fail(ctx, OutcomeKind::CannotReach, "no object '" + p_.object + "' in the scene");
   object_ = ctx.world.object_id(p_.object);
   Hand& hand = ctx.actor.hand(p_.side);
-  if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
+  if (hand.held) return fail(ctx, OutcomeKind::CannotReach, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
   PointPairRequest req;
   req.object = p_.object;
   req.side = p_.side;
@@ -45,7 +45,7 @@ void PostureBehavior::on_start(BehaviorContext& ctx) {
   // and 2 cm higher; the fingers open on the way (widest at two thirds) and
   // end in the generated posture.
   const Body& body = *ctx.actor.body;
-  const Eigen::Vector3d normal = g.world_from_wrist.linear() * Eigen::Vector3d(p_.side == 'l' ? -1.0 : 1.0, 0.0, 0.0);
+  const Eigen::Vector3d normal = g.world_from_wrist.linear() * palm_normal(p_.side);
   Eigen::Isometry3d pre = g.world_from_wrist;
   pre.translation() += -0.08 * normal + Eigen::Vector3d(0, 0.02, 0);
   reach_ = run(ctx, std::make_unique<ReachProgram>("reach " + p_.object, body, *hand.arm, Eigen::Isometry3d::Identity(),

@@ -101,13 +101,12 @@ class FreeHand {
   /// The pad of finger f's tip: the tip sensor's surface on the palmar side.
   Eigen::Vector3d pad(int f) const {
     const SensorDef& d = world_.sensor(sensors_[4 * (f - 1) + 3]);
-    const Eigen::Vector3d palmar(side_ == 'l' ? -1.0 : 1.0, 0.0, 0.0);
     const Eigen::Isometry3d& t = state_.world_from_joint[d.joint];
-    return t * d.joint_point + d.radius * (t.linear() * palmar);
+    return t * d.joint_point + d.radius * (t.linear() * prehend::palm_normal(side_));
   }
   Eigen::Vector3d palm_point() const { return world_from_wrist_ * palm_frame(body_, side_).translation(); }
   Eigen::Vector3d palm_normal() const {
-    return world_from_wrist_.linear() * Eigen::Vector3d(side_ == 'l' ? -1.0 : 1.0, 0.0, 0.0);
+    return world_from_wrist_.linear() * prehend::palm_normal(side_);
   }
 
  private:

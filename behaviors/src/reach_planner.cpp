@@ -10,7 +10,6 @@
 #include <cstdio>
 
 #include "hand_support.h"
-#include "prehend/behaviors/dichotomy.h"
 #include "prehend/engine/arm_ik.h"
 
 namespace prehend::detail {
@@ -270,15 +269,32 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       double standoff = 0.0;
       if (found.variant < 0 && found.part_in_way) {
         // Paper 001 §4.3: the hand's posture at the centre meets the part, so
-        // a dichotomy search finds the nearest stand-off where it does not
-        // (to 1 mm, within 3 cm).
+        // a dichotomy search finds the nearest stand-off where it does not,
+        // to 1 mm: first the centimetre that brackets it (stopping where the
+        // arm no longer reaches), then halving within it.
         auto settled = [](const Attempt& a) { return a.reached && (a.variant >= 0 || !a.part_in_way); };
-        const std::optional<double> nearest =
-            nearest_clear_offset([&](double s) { return settled(attempt_at(s)); }, 0.0, kMaxStandoff, 0.001);
-        if (nearest) {
-          standoff = *nearest;
-          found = attempt_at(standoff);
+        double blocked = 0.0, clear = -1.0;
+        for (double s : {0.01, 0.02, kMaxStandoff}) {
+          Attempt a = attempt_at(s);
+          if (!a.reached) break;
+          if (settled(a)) {
+            clear = s;
+            found = std::move(a);
+            break;
+          }
+          blocked = s;
         }
+        while (clear > 0.0 && clear - blocked > 0.001) {
+          const double mid = 0.5 * (blocked + clear);
+          Attempt a = attempt_at(mid);
+          if (settled(a)) {
+            clear = mid;
+            found = std::move(a);
+          } else {
+            blocked = mid;
+          }
+        }
+        if (clear > 0.0) standoff = clear;
       }
       if (found.variant >= 0) {
         variant = found.variant;

@@ -263,4 +263,12 @@ std::vector<std::string> finger_chain_names(char side) {
   return {s + "_thumb", s + "_index", s + "_middle", s + "_ring", s + "_little"};
 }
 
+int finger_number(std::string_view name) {
+  static constexpr std::string_view kNames[] = {"thumb", "index", "middle", "ring", "little"};
+  static constexpr std::string_view kNumbers[] = {"1", "2", "3", "4", "5"};
+  for (int i = 0; i < 5; ++i)
+    if (name == kNames[i] || name == kNumbers[i]) return i + 1;
+  return 0;
+}
+
 }  // namespace prehend

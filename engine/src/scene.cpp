@@ -34,6 +34,17 @@ const GraspPart* SceneObject::find_part(std::string_view n) const {
   return nullptr;
 }
 
+double SceneObject::max_radius() const {
+  const Eigen::Vector3d c = local_bounds().center();
+  double r = 0.0;
+  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&shape)) {
+    for (const Eigen::Vector3d& v : (*mesh)->vertices) r = std::max(r, (v - c).norm());
+  } else {
+    r = std::get<Primitive>(shape).max_radius();
+  }
+  return std::max(r, 1e-6);
+}
+
 const SceneObject* Scene::find_object(std::string_view n) const {
   for (const SceneObject& o : objects)
     if (o.name == n) return &o;

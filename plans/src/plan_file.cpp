@@ -248,7 +248,9 @@ class PlanParser {
       if (hand.text == "both" && n.element == "place")
         r_.fail(e, "<place> with both hands is not supported yet: release, or place with one hand");
       if (hand.text == "auto") {
-        if (choice && choice->two_hands) {
+        // Two hands only when the type is the choice's too: a type the plan
+        // names is for one hand.
+        if (choice && choice->two_hands && auto_type) {
           hand.text = "both";
           n.note = "auto: both hands (" + choice->reason + ")";
         } else if (object) {

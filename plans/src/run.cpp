@@ -26,8 +26,7 @@ std::unique_ptr<Behavior> make_behavior(const PlanNode& n) {
                                                                  n.param("type").text, d("duration"),
                                                                  n.params.count("bimanual") > 0});
   if (e == "posture") {
-    const std::string& f = n.param("finger").text;
-    const int finger = f == "middle" ? 3 : f == "ring" ? 4 : f == "little" ? 5 : 2;
+    const int finger = finger_number(n.param("finger").text);  // the parser checked the name
     return std::make_unique<PostureBehavior>(PostureBehavior::Params{n.param("object").text, side_of(n), n.param("type").text,
                                                                      n.param("palm_target").vector, finger,
                                                                      n.param("finger_target").vector, d("duration")});

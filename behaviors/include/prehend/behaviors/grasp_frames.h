@@ -39,6 +39,8 @@ struct GraspTarget {
 /// under the palm sensor, axes as the wrist's (at rest: fingers -Y, palm +X
 /// for the right hand and -X for the left, thumb +Z).
 Eigen::Isometry3d palm_frame(const Body& body, char side);
+/// The way the palm faces, in the wrist's frame: +X for the right hand, -X for the left.
+inline Eigen::Vector3d palm_normal(char side) { return Eigen::Vector3d(side == 'l' ? -1.0 : 1.0, 0.0, 0.0); }
 
 /// Candidate grasp poses for a part, most natural first.
 std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,

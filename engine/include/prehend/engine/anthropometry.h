@@ -10,6 +10,7 @@
 // its parent's centre to its own.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "prehend/engine/body.h"
@@ -45,5 +46,9 @@ Body make_body(const Measurements& requested = {},
 
 /// Names of the hand chains of one side, thumb first: "r_thumb", "r_index", ...
 std::vector<std::string> finger_chain_names(char side);
+
+/// A finger's number (1 thumb ... 5 little) from its name ("thumb", "index",
+/// "middle", "ring", "little") or its number as text; 0 when it is neither.
+int finger_number(std::string_view name);
 
 }  // namespace prehend

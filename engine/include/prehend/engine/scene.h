@@ -41,6 +41,9 @@ struct SceneObject {
   const GraspPart* find_part(std::string_view name) const;
   /// Axis-aligned bounds in the object's frame.
   Eigen::AlignedBox3d local_bounds() const { return shape_bounds(shape); }
+  /// The largest distance from the centre of its bounds to its surface (a
+  /// mesh: to a vertex): GraspIt's torque scale for grasp quality (m, > 0).
+  double max_radius() const;
 };
 
 struct SceneHuman {
