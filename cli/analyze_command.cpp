@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "prehend/analysis/glove.h"
 #include "prehend/analysis/grasp_analysis.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/engine/recording.h"
 #include "prehend/plans/scene_file.h"
 #include "prehend/plans/units.h"
@@ -36,14 +37,19 @@ int analyze(const AnalyzeOptions& o) {
   GloveRecording recording = load_glove_recording(o.recording, calibration);
   if (!o.hand_length.empty()) {
     recording.hand_length = parse_length(o.hand_length);
-    if (recording.hand_length < 0.12 || recording.hand_length > 0.26)
+    if (recording.hand_length < kHandLengthRange.min || recording.hand_length > kHandLengthRange.max)
       throw InputError(SourceLocation{"--hand-length", 0}, "a hand length must lie within 0.12 .. 0.26 m");
   }
   const Scene scene = load_scene(o.scene);
   const GraspAnalysis a = analyze_glove_recording(recording, calibration, scene, o.object);
+  // Both texts first, then the files: neither is written when making one fails.
+  // No snippet for a grasp no rule matched: type="unknown" is no plan.
+  const std::string json = analysis_json(a);
+  const bool known = a.grasp_type != "unknown";
+  const std::string snippet = known ? grasp_snippet_xml(a) : std::string();
   std::filesystem::create_directories(o.out);
-  write_file_atomically((std::filesystem::path(o.out) / "analysis.json").string(), analysis_json(a));
-  write_file_atomically((std::filesystem::path(o.out) / "grasp.xml").string(), grasp_snippet_xml(a));
+  write_file_atomically((std::filesystem::path(o.out) / "analysis.json").string(), json);
+  if (known) write_file_atomically((std::filesystem::path(o.out) / "grasp.xml").string(), snippet);
   std::printf("%s: %s grasp of '%s' part '%s' (%s, %s; confidence %.2f)\n", o.recording.c_str(), a.grasp_type.c_str(),
               a.object.c_str(), a.part.c_str(), a.grasp_class.c_str(), a.prehensile ? "prehensile" : "non-prehensile",
               a.confidence);
