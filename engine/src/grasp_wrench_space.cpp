@@ -5,7 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <unordered_set>
+#include <unordered_map>
 #include <utility>
 
 namespace prehend::wrench_space {
@@ -200,7 +200,7 @@ struct RidgeEnd {
 /// time cost page faults that were a quarter of the search's time.
 struct HullWorkspace {
   std::vector<Wrench> vertices;
-  std::unordered_set<std::uint64_t> keys;
+  std::unordered_map<std::uint64_t, int> keys;  // support choice hash -> vertex
   std::vector<Facet> facets;
   std::vector<int> free;
   /// Facets to examine: for the nearest facet a min-heap by offset; for
@@ -277,7 +277,10 @@ class SupportHull {
       // flat faces of a Minkowski sum are full of, are not added; their
       // slight misplacements add up): up to repeat_tolerance the plane still
       // supports W as well as the answers need. Beyond it, give up.
-      const bool repeated = keys_.count(s.key) != 0;
+      // The same choices again (the hash says so, and the point is the very
+      // same sum: a hash collision is not taken for a repeat).
+      const auto seen = keys_.find(s.key);
+      const bool repeated = seen != keys_.end() && vertices_[static_cast<std::size_t>(seen->second)] == s.point;
       if (repeated && height > repeat_tolerance_) return finish(result, HullResult::Outcome::Failed);
       const bool supporting = height <= tolerance_ || repeated;
       if (!whole_) {
@@ -387,7 +390,7 @@ class SupportHull {
 
   int add_vertex(const SupportPoint& p) {
     vertices_.push_back(p.point);
-    keys_.insert(p.key);
+    keys_.emplace(p.key, static_cast<int>(vertices_.size()) - 1);
     return static_cast<int>(vertices_.size()) - 1;
   }
 
@@ -584,7 +587,7 @@ class SupportHull {
   double push_limit_ = std::numeric_limits<double>::infinity();
   Wrench interior_ = Wrench::Zero();  ///< the first simplex's centroid: inside every later polytope
   std::vector<Wrench>& vertices_;
-  std::unordered_set<std::uint64_t>& keys_;
+  std::unordered_map<std::uint64_t, int>& keys_;
   std::vector<Facet>& facets_;
   std::vector<int>& free_;
   std::vector<QueueEntry>& queue_;
