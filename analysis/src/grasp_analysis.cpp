@@ -427,12 +427,15 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
     bool opposed = false;
     for (int f : fingers) opposed = opposed || opposes(push[1], push[f]);
     if (opposed) {
-      // Side: the thumb against the radial side of the index (its force
-      // across the hand, +-Z of the wrist frame), not against a fingertip.
-      bool index_distal = false;
+      // Side (paper 000 §4.2, Iberall's side opposition; the taxonomy's
+      // lateral pinch meets "index-side"): the thumb against the radial side
+      // of the index alone, the index pushing across the hand (+-Z of the
+      // wrist frame, |z| > 0.6) and touched along its length (its middle or
+      // proximal phalanx), not only at its fingertip as in a tip pinch.
+      bool index_shaft = false;
       for (const SegmentContact& c : a.contacts)
-        if (c.finger == 2 && c.phalanx == 3) index_distal = true;
-      a.opposition = touches(2) && !index_distal && std::abs(push[2].z()) > 0.6 && fingers.size() == 1 ? "side" : "pad";
+        if (c.finger == 2 && c.phalanx < 3) index_shaft = true;
+      a.opposition = touches(2) && index_shaft && std::abs(push[2].z()) > 0.6 && fingers.size() == 1 ? "side" : "pad";
     }
   }
   // Shape cues from the contact web. Convergence: on a ball the outer
@@ -462,6 +465,34 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
     if (curved && x(2) > 0) a.fitted_diameter = 2.0 * x(2);
   }
 
+  // Disk cues: a disk held from above has its axis along the palm normal
+  // (+X); the digits on its rim push across that axis, from all round it.
+  {
+    std::vector<double> angles;
+    double axial = 0.0;
+    for (int f : touching) {
+      axial += std::abs(push[f].x());
+      if (std::hypot(push[f].y(), push[f].z()) > 0.2) angles.push_back(std::atan2(push[f].z(), push[f].y()));
+    }
+    if (!touching.empty()) a.axial_push = axial / static_cast<double>(touching.size());
+    double lo = 1e9, hi = -1e9, wide = 0.0;
+    for (const SegmentContact& p : a.contacts) {
+      if (p.finger == 0) continue;
+      lo = std::min(lo, p.point_hand.x());
+      hi = std::max(hi, p.point_hand.x());
+      for (const SegmentContact& q : a.contacts)
+        if (q.finger != 0) wide = std::max(wide, std::hypot(p.point_hand.y() - q.point_hand.y(), p.point_hand.z() - q.point_hand.z()));
+    }
+    if (wide > 1e-6) a.flatness = (hi - lo) / wide;
+    // The span: 360 deg less the largest gap between neighbouring directions.
+    if (angles.size() >= 2) {
+      std::sort(angles.begin(), angles.end());
+      double gap = angles.front() + 2.0 * std::numbers::pi - angles.back();
+      for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+      a.spread_deg = (2.0 * std::numbers::pi - gap) / kDeg;
+    }
+  }
+
   // 7. Concept level (paper 000 §4.3): the contact web first (who touches:
   // palm, thumb, how many fingers), refined by the medium-level features.
   const bool palm = a.palm_touching, thumb = touches(1);
@@ -470,7 +501,9 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   constexpr double kConverging = 0.25;
   double confidence = 1.0;
   std::string type;
+  constexpr double kFlat = 0.45;  // disk against ball: the digits' contacts' depth along the palm normal / their width
   auto by_convergence = [&] { confidence = std::min(confidence, margin_confidence(a.convergence, kConverging, 0.15)); };
+  auto by_flatness = [&] { confidence = std::min(confidence, margin_confidence(a.flatness, kFlat, 0.15)); };
   if (palm && !thumb && n == 0) {
     type = "platform-push";
     a.rule = "only the palm touches: a flat push";
@@ -485,10 +518,20 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   } else if (!palm && !thumb && n >= 2) {
     type = "hook";
     a.rule = "fingers without thumb or palm";
+  } else if (palm && thumb && n >= 2 && a.convergence > kConverging && a.flatness < kFlat) {
+    // Paper 000 §4.3: circular shape, and of the circular power grasps the
+    // disk: the palm on its face, thumb and fingers converging round its rim
+    // within a thin layer under the palm.
+    type = "power-disk";
+    a.rule = "palm opposition; thumb and fingers converge (" + fmt("%.2f", a.convergence) + " > 0.25) round a rim under the palm (flatness " +
+             fmt("%.2f", a.flatness) + " < 0.45, spread " + fmt("%.0f deg", a.spread_deg) + "): a disk";
+    by_convergence();
+    by_flatness();
   } else if (palm && n >= 2 && a.convergence > kConverging) {
     type = "power-sphere";
     a.rule = "palm opposition; the fingers converge (" + fmt("%.2f", a.convergence) + " > 0.25): a ball";
     by_convergence();
+    if (thumb) by_flatness();
   } else if (palm && n >= 1 && !thumb) {
     type = "adducted-thumb-wrap";
     a.rule = "palm and fingers round a prism, the thumb off it";
@@ -518,10 +561,18 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   } else if (!palm && thumb && n == 1) {
     type = "thumb-index-pinch";
     a.rule = "pad opposition of the thumb and one finger";
+  } else if (!palm && thumb && n >= 3 && a.convergence > kConverging && a.flatness < kFlat) {
+    type = "precision-disk";
+    a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + fmt("%.2f", a.convergence) +
+             " > 0.25) round a rim, their contacts in a thin layer (flatness " + fmt("%.2f", a.flatness) + " < 0.45, spread " +
+             fmt("%.0f deg", a.spread_deg) + "): a disk";
+    by_convergence();
+    by_flatness();
   } else if (!palm && thumb && n >= 2 && a.convergence > kConverging) {
     type = n == 2 ? "tripod" : "precision-sphere";
     a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + fmt("%.2f", a.convergence) + " > 0.25): round";
     by_convergence();
+    if (n >= 3) by_flatness();
   } else if (!palm && thumb && n >= 2) {
     type = n == 2 ? "thumb-2-finger" : n == 3 ? "thumb-3-finger" : "thumb-4-finger";
     a.rule = "pad opposition of the thumb and " + std::to_string(n) + " fingers along a prism (convergence " +
@@ -596,6 +647,9 @@ std::string analysis_json(const GraspAnalysis& a) {
   medium["cohesive_index"] = a.cohesive_index;
   medium["convergence"] = a.convergence;
   medium["fitted_diameter_m"] = a.fitted_diameter;
+  medium["axial_push"] = a.axial_push;
+  medium["spread_deg"] = a.spread_deg;
+  medium["flatness"] = a.flatness;
   j["medium"] = medium;
   ordered_json concept_level;
   concept_level["type"] = a.grasp_type;

@@ -136,12 +136,17 @@ SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir
 }
 
 bool is_placed_grasp_type(const std::string& type) {
-  return type == "platform-push" || type == "button-press" || type == "hook";
+  return type == "platform-push" || type == "button-press" || type == "hook" || type == "power-disk" ||
+         type == "precision-disk" || type == "lateral-pinch";
 }
 
 SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::string& dir) {
   if (!is_placed_grasp_type(c.grasp_type))
     throw InputError("synthesis: '" + c.grasp_type + "' is made by a plan run (synthesize_grasp), not placed");
+  const bool disk = c.grasp_type == "power-disk" || c.grasp_type == "precision-disk";
+  const bool lateral = c.grasp_type == "lateral-pinch";
+  if ((disk || lateral) && !(c.size.x() > 0 && c.size.y() > 0))
+    throw InputError("synthesis: a placed " + c.grasp_type + " needs the object's size");
   SynthesizedGrasp g;
   g.what = c;
   const Measurements m = measurements_for_hand_length(c.hand_length);
@@ -152,10 +157,15 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
   BodyState state(body);
   state.q.setZero();
   for (int k = 0; k < 20; ++k) state.q[h.finger[k]] = postures.preshape[k];
+  // The lateral pinch: the index curled to its closed posture, the card goes
+  // against its side and the thumb closes onto it.
+  if (lateral)
+    for (int k = 4; k < 8; ++k) state.q[h.finger[k]] = postures.closed[k];
   body.constrain(state.q);
   // The wrist frame (right hand: fingers -Y, palm +X, thumb side +Z) in
-  // front of the right shoulder: palm down and fingers forward for the push
-  // and the press; palm forward and fingers up for the hook.
+  // front of the right shoulder: palm down and fingers forward for the push,
+  // the press, the disks and the lateral pinch; palm forward and fingers up
+  // for the hook.
   Eigen::Matrix3d world_from_wrist_rotation;
   if (c.grasp_type == "hook") {
     world_from_wrist_rotation.col(0) = Eigen::Vector3d::UnitZ();
@@ -188,6 +198,19 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
       }
     throw InputError("synthesis: no sensor '" + name + "'");
   };
+  auto position = [](const Eigen::Vector3d& p) {
+    return "position=\"" + fmt("%.6f", p.x()) + " " + fmt("%.6f", p.y()) + " " + fmt("%.6f", p.z()) + "\"";
+  };
+  // Where a fingertip of `finger` is in a posture (world).
+  const std::vector<std::string> chains = finger_chain_names('r');
+  auto tip_in = [&](const std::vector<double>& posture, int finger) {
+    BodyState s = state;
+    for (int k = 0; k < 20; ++k) s.q[h.finger[k]] = posture[k];
+    body.constrain(s.q);
+    forward_kinematics(body, s);
+    const Chain& chain = body.chain(chains[finger - 1]);
+    return Eigen::Vector3d(world_point(s, chain.tip, chain.tip_point));
+  };
   std::string pose, shape;
   if (c.grasp_type == "platform-push") {
     double r = 0;
@@ -201,6 +224,47 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
     const double front = tip.z() + r - 0.0005, depth = 0.008;
     pose = "<pose position=\"" + fmt("%.6f", tip.x()) + " " + fmt("%.6f", tip.y()) + " " + fmt("%.6f", front + depth / 2) + "\" rotation=\"90 0 0\"/>";
     shape = "<cylinder radius=\"0.010000\" height=\"" + fmt("%.6f", depth) + "\"/>";
+  } else if (disk) {
+    // A disk lying flat (its axis vertical, along the palm normal) under the
+    // palm: power-disk with its top face 0.5 mm into the palm sensor (the
+    // palm on it), precision-disk with the top face the type's palm
+    // clearance below the palm (only the digits reach it). This first
+    // centre (below the middle of the closed grasp's aperture) is only the
+    // start: where it goes is searched below, once the world exists.
+    const double radius = c.size.x(), height = c.size.y();
+    double r = 0;
+    const Eigen::Vector3d palm = sensor_world("r_palm", &r);
+    Eigen::Vector3d fingers_closed = Eigen::Vector3d::Zero();
+    for (int f = 2; f <= 5; ++f) fingers_closed += tip_in(postures.closed, f) / 4.0;
+    const Eigen::Vector3d centre = 0.5 * (fingers_closed + tip_in(postures.closed, 1));
+    const double top = c.grasp_type == "power-disk" ? palm.y() - r + 0.0005 : palm.y() - r - type.palm_clearance;
+    pose = "<pose " + position(Eigen::Vector3d(centre.x(), top - height / 2, centre.z())) + "/>";
+    shape = "<cylinder radius=\"" + fmt("%.6f", radius) + "\" height=\"" + fmt("%.6f", height) + "\"/>";
+  } else if (lateral) {
+    // A card (size: length, width, thickness) against the radial side of
+    // the curled index's middle phalanx (the thumb side, +Z of the wrist
+    // frame), 0.5 mm into its sensor, lying in the index's flexion plane and
+    // reaching out of the fist (away from the proximal and distal
+    // phalanges), where the thumb pad closes onto it.
+    const JointId pip = body.joint("r_carpal_proximal_interphalangeal_2");
+    const JointId dip = body.joint("r_carpal_distal_interphalangeal_2");
+    const JointId mcp = body.joint("r_metacarpophalangeal_2");
+    const Eigen::Vector3d middle = 0.5 * (state.world_from_joint[pip].translation() + state.world_from_joint[dip].translation());
+    const Eigen::Vector3d across = world_from_wrist_rotation.col(2);  // the thumb side
+    const double side = body.segment_radius(pip);
+    const Eigen::Vector3d proximal = 0.5 * (state.world_from_joint[mcp].translation() + state.world_from_joint[pip].translation());
+    const Eigen::Vector3d distal = tip_in(postures.closed, 2);
+    Eigen::Vector3d out = 2.0 * middle - proximal - distal;
+    out -= out.dot(across) * across;
+    out.normalize();
+    const double length = c.size.x(), width = c.size.y(), thickness = c.size.z();
+    // The card's centre: its near edge 1/4 of its length behind the phalanx.
+    const Eigen::Vector3d at = middle + across * (side - 0.0005 + thickness / 2) + out * (0.25 * length);
+    // Box x across (the thickness), y along `out`; the rotation about world X
+    // (the palm-down wrist's +Z) that takes box y to `out`.
+    const double angle = std::atan2(out.z(), out.y()) * 180.0 / std::numbers::pi;
+    pose = "<pose " + position(at) + " rotation=\"" + fmt("%.4f", angle) + " 0 0\"/>";
+    shape = "<box size=\"" + fmt("%.6f", thickness) + " " + fmt("%.6f", length) + " " + fmt("%.6f", width) + "\"/>";
   } else {  // hook: a bar across the proximal phalanges near the PIPs, clear of them and beyond the thumb's reach
     const Eigen::Vector3d mcp = state.world_from_joint[body.joint("r_metacarpophalangeal_3")].translation();
     const Eigen::Vector3d pip = state.world_from_joint[body.joint("r_carpal_proximal_interphalangeal_3")].translation();
@@ -227,19 +291,28 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
   CollisionWorld world(scene);
   const SensorId first = world.add_sensors(0, layout);
   const ObjectId object = world.object_id(c.object);
-  const std::vector<std::string> chains = finger_chain_names('r');
-  auto touches = [&](int finger) {
+  auto contacts_of = [&](int finger) {
     std::vector<SensorId> ids;
     for (int i = 0; i < static_cast<int>(layout.size()); ++i)
       if (layout[i].finger == finger) ids.push_back(first + i);
-    std::vector<SensorContact> out;
+    std::vector<SensorContact> out, on;
     world.query(ids, state, out);
     for (const SensorContact& contact : out)
-      if (contact.object == object) return true;
-    return false;
+      if (contact.object == object) on.push_back(contact);
+    return on;
   };
-  if (c.grasp_type != "button-press")
-    for (int f : type.active_fingers) {
+  auto touches = [&](int finger) { return !contacts_of(finger).empty(); };
+  std::vector<int> closing = type.active_fingers;
+  if (c.grasp_type == "button-press") closing.clear();
+  if (lateral) closing = {1};  // the index is already curled against the card
+  // Where each finger's path first touches (0..1; -1: it closed on nothing).
+  const Eigen::VectorXd q_start = state.q;
+  auto close_fingers = [&] {
+    state.q = q_start;
+    body.constrain(state.q);
+    forward_kinematics(body, state);
+    std::array<double, 6> at{-1, -1, -1, -1, -1, -1};
+    for (int f : closing) {
       auto set = [&](double s) {
         for (int k = 4 * (f - 1); k < 4 * f; ++k)
           state.q[h.finger[k]] = postures.preshape[k] + s * (postures.closed[k] - postures.preshape[k]);
@@ -262,7 +335,70 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
         (touches(f) ? touching : apart) = mid;
       }
       set(touching);
+      at[f] = touching;
     }
+    return at;
+  };
+  if (disk) {
+    // Where the disk goes under the hand: of the centres on a 5 mm grid
+    // round the palm centre (70 mm across, 90 mm along the hand; for
+    // precision-disk also 0 to 40 mm lower in 10 mm steps), the one where
+    // the most of the five digits close onto its rim: a contact on its side
+    // or edge (the normal within 53 deg of horizontal, |n_y| < 0.8; for
+    // precision-disk on its side, within 30 deg, |n_y| < 0.5), the digit
+    // clear of the disk at the start of its path; the thumb counts twice (it
+    // is what opposes the fingers), and for precision-disk a digit touching
+    // with other than its fingertip or distal phalanx counts 0.3. Ties go to the
+    // centre nearest the palm centre, then the least drop. Power-disk needs
+    // the palm sensor over the top face (5 mm inside the rim).
+    const Eigen::Isometry3d start = world.object_pose(object);
+    double palm_r = 0;
+    const Eigen::Vector3d palm = sensor_world("r_palm", &palm_r);
+    const Eigen::Vector3d across = world_from_wrist_rotation.col(2), along = -world_from_wrist_rotation.col(1);
+    const double radius = c.size.x();
+    double best = -1.0;
+    Eigen::Isometry3d best_pose = start;
+    const int drops = c.grasp_type == "precision-disk" ? 5 : 1;
+    for (int k = 0; k < drops; ++k)
+    for (int i = -8; i <= 6; ++i)
+      for (int j = -4; j <= 14; ++j) {
+        Eigen::Isometry3d pose_k = start;
+        Eigen::Vector3d centre = palm + across * (0.005 * i) + along * (0.005 * j);
+        centre.y() = start.translation().y() - 0.01 * k;
+        pose_k.translation() = centre;
+        const Eigen::Vector3d off = palm - centre;
+        const double palm_off = std::hypot(off.x(), off.z());
+        if (c.grasp_type == "power-disk" && palm_off > radius - 0.005) continue;
+        world.set_object_pose(object, pose_k);
+        const std::array<double, 6> at = close_fingers();
+        double score = 0.0;
+        for (int f = 1; f <= 5; ++f) {
+          if (at[f] <= 0.0) continue;
+          bool rim = false, distal = false;
+          for (const SensorContact& contact : contacts_of(f)) {
+            const SensorDef& sd = layout[contact.sensor - first];
+            if (std::abs(contact.normal.y()) < (c.grasp_type == "precision-disk" ? 0.5 : 0.8)) {
+              rim = true;
+              distal = distal || sd.kind == SensorKind::Fingertip || sd.joint == body.chain(chains[f - 1]).joints.back();
+            }
+          }
+          if (rim) score += (f == 1 ? 2.0 : 1.0) * (c.grasp_type == "precision-disk" && !distal ? 0.3 : 1.0);
+        }
+        score -= 0.1 * palm_off / 0.05 + 0.01 * k;  // ties to the palm centre, then the least drop
+        if (score > best) {
+          best = score;
+          best_pose = pose_k;
+        }
+      }
+    world.set_object_pose(object, best_pose);
+    // The scene as analysed: the disk where it was found.
+    const Eigen::Vector3d p = best_pose.translation();
+    const std::string placed = "<pose " + position(p) + "/>";
+    const std::size_t at = xml.find(pose);
+    xml.replace(at, pose.size(), placed);
+    write_file_atomically(g.scene_file, xml);
+  }
+  (void)close_fingers();
   world.update_human(0, state);
   world.detect();
   for (int f = 0; f <= 5; ++f)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -14,6 +15,14 @@
 #include "prehend/analysis/synthesis.h"
 #include "prehend/behaviors/grasp_types.h"
 #include "prehend/engine/anthropometry.h"
+#include "prehend/engine/arm_ik.h"
+#include "prehend/engine/collision_world.h"
+#include "prehend/engine/draw_list.h"
+#include "prehend/engine/hand_sensors.h"
+#include "prehend/engine/kinematics.h"
+#include "prehend/engine/renderer.h"
+#include "prehend/plans/plan.h"
+#include "prehend/plans/saved_run.h"
 #include "prehend/plans/scene_file.h"
 
 namespace prehend {
@@ -26,6 +35,78 @@ struct Synthesised {
 
 std::string synthesis_dir() {
   return (std::filesystem::temp_directory_path() / "prehend_analysis_tests").string();
+}
+
+// With PREHEND_GLOVE_RUNS=DIR set, each placed grasp's held posture is saved
+// as a run folder DIR/NAME (a one-frame run.prehend and its plan), to look at
+// with `prehend render DIR/NAME --frames --camera hand --sensors`, and four
+// close-ups of the hand are written next to it.
+void save_posture_run(const SynthesizedGrasp& g, const Body& body) {
+  const char* root = std::getenv("PREHEND_GLOVE_RUNS");
+  if (!root || !*root) return;
+  const std::filesystem::path scene(g.scene_file);
+  const std::filesystem::path dir = std::filesystem::path(root) / scene.stem();
+  std::filesystem::create_directories(dir);
+  const std::string plan_file = (dir / "plan.xml").string();
+  write_file_atomically(plan_file, "<plan version=\"1\" name=\"" + scene.stem().string() + "\" scene=\"" +
+                                       std::filesystem::absolute(scene).string() +
+                                       "\" human=\"subject\">\n  <wait duration=\"0.1s\"/>\n</plan>\n");
+  const Plan plan = load_plan(plan_file);
+  // The arm reaches the held wrist pose (the body standing where the scene
+  // puts it), so that the hand camera sees the hand, not the body behind it.
+  BodyState state(body);
+  state.q = g.q_held;
+  forward_kinematics(body, state);
+  const ArmIk arm(body, body.chain("r_arm"));
+  const IkResult reached = arm.solve(state, g.world_from_wrist, state.q);
+  forward_kinematics(body, state);
+  RecordedFrame frame;
+  frame.q = state.q;
+  frame.world_from_body = Eigen::Isometry3d::Identity();
+  if (reached.status != IkStatus::Converged) {  // else the body carried by the hand
+    state.q = g.q_held;
+    forward_kinematics(body, state);
+    frame.q = g.q_held;
+    frame.world_from_body = g.world_from_wrist * state.world_from_joint[body.joint("r_radiocarpal")].inverse();
+  }
+  for (const SceneObject& o : plan.scene.objects) frame.objects.push_back(o.world_from_object);
+  Recording recording;
+  recording.frame_time = 0.05;
+  recording.frames = {frame, frame};
+  recording.frames[1].time = 0.05;
+  save_run(dir.string(), plan, body, recording);
+  // Close-ups from four sides (the sensors coloured by contact state), to
+  // see the grasp without the body in the way: DIR/NAME/{thumb_side, front,
+  // little_side, below}.png.
+  BodyState shown(body);
+  shown.q = frame.q;
+  shown.world_from_body = frame.world_from_body;
+  forward_kinematics(body, shown);
+  CollisionWorld world(plan.scene);
+  world.add_sensors(0, hand_sensor_layout(body, 'r'));
+  world.update_human(0, shown);
+  world.detect();
+  DrawOptions options;
+  options.sensors = true;
+  DrawList list = build_draw_list(body, shown, plan.scene, frame.objects, options, &world);
+  const Eigen::Vector3d wrist_at = shown.world_from_joint[body.joint("r_radiocarpal")].translation();
+  std::erase_if(list.items, [&](const DrawItem& item) {  // only the hand, its sensors and the object: not the body or the floor
+    return (item.world_from_mesh.block<3, 1>(0, 3).cast<double>() - wrist_at).norm() > 0.16;
+  });
+  const Eigen::Vector3d wrist = shown.world_from_joint[body.joint("r_radiocarpal")].translation();
+  const Eigen::Vector3d knuckle = shown.world_from_joint[body.joint("r_metacarpophalangeal_3")].translation();
+  const Eigen::Vector3d palm_normal = shown.world_from_joint[body.joint("r_radiocarpal")].linear().col(0);
+  const Eigen::Vector3f centre = (0.3 * wrist + 0.7 * knuckle + 0.03 * palm_normal).cast<float>();
+  Renderer renderer(640, 480, 4);
+  const std::vector<std::pair<std::string, Eigen::Vector3f>> views = {
+      {"thumb_side", {0.22f, 0.02f, 0.04f}}, {"front", {-0.04f, 0.06f, 0.22f}}, {"little_side", {-0.22f, 0.02f, 0.04f}},
+      {"below", {0.03f, -0.22f, 0.06f}}};
+  for (const auto& [view, offset] : views) {
+    list.camera.target = centre;
+    list.camera.eye = centre + offset;
+    list.camera.fov_y_deg = 35.0f;
+    write_png((dir / (view + ".png")).string(), renderer.render(list));
+  }
 }
 
 // Every case, each an ordinary plan run; done once for the whole suite.
@@ -56,6 +137,14 @@ const std::vector<Synthesised>& grasps() {
         {"platform-push", "slab", "box", {0, 0, 0}},
         {"button-press", "button", "cylinder", {0, 0, 0}},
         {"hook", "rail", "cylinder", {0, 0, 0}},
+        // Placed too (size: the disk's radius and height; the card's
+        // length, width and thickness).
+        {"power-disk", "lid", "cylinder", {0.035, 0.015, 0}},
+        {"power-disk", "puck", "cylinder", {0.040, 0.025, 0}},
+        {"precision-disk", "cap", "cylinder", {0.030, 0.020, 0}},
+        {"precision-disk", "disk", "cylinder", {0.040, 0.025, 0}},
+        {"lateral-pinch", "card", "box", {0.060, 0.040, 0.001}},
+        {"lateral-pinch", "key", "box", {0.040, 0.022, 0.0025}},
     };
     std::vector<Synthesised> out;
     for (double hand : {0.170, 0.189, 0.210})
@@ -82,6 +171,7 @@ const std::vector<Synthesised>& grasps() {
           continue;
         }
         out.push_back({g, make_body(measurements_for_hand_length(hand))});
+        if (is_placed_grasp_type(o.type)) save_posture_run(g, out.back().body);
       }
     return out;
   }();
@@ -105,10 +195,10 @@ TEST(Classification, SynthesisedRecordingsAreRecognised) {
       try {
         const GraspAnalysis a = analyze_glove_recording(read, r.calibration, scene, s.grasp.what.object);
         got = a.grasp_type;
-        std::printf("  %-20s hand %.3f seed %u -> %-20s conf %.2f  fingers %zu palm %d conv %+.2f diam %.1f mm opp %s: %s\n",
+        std::printf("  %-20s hand %.3f seed %u -> %-20s conf %.2f  fingers %zu palm %d conv %+.2f diam %.1f mm opp %s axial %.2f spread %.0f flat %.2f: %s\n",
                     s.grasp.what.grasp_type.c_str(), s.grasp.what.hand_length, seed, got.c_str(), a.confidence,
                     a.touching_fingers.size(), a.palm_touching, a.convergence, a.fitted_diameter * 1000, a.opposition.c_str(),
-                    a.rule.c_str());
+                    a.axial_push, a.spread_deg, a.flatness, a.rule.c_str());
       } catch (const InputError& e) {
         got = "rejected";
         std::printf("  %-20s hand %.3f seed %u -> rejected: %s\n", s.grasp.what.grasp_type.c_str(), s.grasp.what.hand_length,
@@ -134,6 +224,13 @@ TEST(Classification, SynthesisedRecordingsAreRecognised) {
   }
   std::printf("%d of %d correct (%.1f %%)\n", correct, total, 100.0 * correct / total);
   EXPECT_GE(correct, 0.9 * total);
+  // And each type on its own: recovered in at least 2/3 of its recordings.
+  for (const auto& [type, row] : confusion) {
+    int of = 0;
+    for (const auto& [got, count] : row) of += count;
+    const int right = row.count(type) ? row.at(type) : 0;
+    EXPECT_GE(3 * right, 2 * of) << type << ": " << right << " of " << of;
+  }
 }
 
 }  // namespace

@@ -69,6 +69,18 @@ struct GraspAnalysis {
   double cohesive_index = 0.0;    ///< Kang & Ikeuchi's, over the real-finger virtual fingers
   double convergence = 0.0;       ///< how much the fingers' force directions turn towards each other across the hand (0 along a prism, large on a ball)
   double fitted_diameter = 0.0;   ///< m, circle through the contacts with their normals (0 when too few)
+  /// Disk cues (circular shape, paper 000 §4.2-4.3), about the palm normal
+  /// (+X of the wrist frame, the axis of a disk held from above):
+  /// the mean |component along it| of the touching digits' force directions
+  /// (0 when they all push across it, onto a rim; large on a ball or a
+  /// prism the hand wraps), and the angle their directions span round it
+  /// (deg; 0 with fewer than two digits).
+  double axial_push = 0.0;
+  double spread_deg = 0.0;
+  /// How deep the digits' contacts reach along the palm normal against how
+  /// wide they lie across it (0 with fewer than two): small round the rim of
+  /// a disk, about 0.5 or more on a ball.
+  double flatness = 0.0;
   // Concept-level features.
   std::string grasp_type;
   std::string grasp_class;        ///< power, precision, non-prehensile

@@ -49,13 +49,19 @@ struct SynthesizedGrasp {
 SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir);
 
 /// The grasps the reach planner cannot set up on a free object (platform
-/// push, button press, hook) made directly: the right hand's wrist frame
-/// placed at a pose in front of the shoulder, the type's pre-shape set
-/// (hand_postures()), a fixed object put against the hand (a slab under the
-/// palm, a button at the index fingertip, a bar across the proximal
-/// phalanges; `size` is ignored), and each active finger closed along its
+/// push, button press, hook; power and precision disk, lying flat; lateral
+/// pinch) made directly: the right hand's wrist frame placed at a pose in
+/// front of the shoulder, the type's pre-shape set (hand_postures()), a fixed
+/// object put against the hand, and each active finger closed along its
 /// closing path until a segment touches (first touch to 1/1000 of the path,
-/// as the finger programs stop). Throws InputError for other types.
+/// as the finger programs stop). The objects: a slab under the palm, a
+/// button at the index fingertip, a bar across the proximal phalanges
+/// (`size` ignored); a disk (cylinder, `size` = radius, height) under the
+/// palm, its top face on the palm (power) or the type's palm clearance below
+/// it (precision), placed where most digits close onto its rim; a card (box,
+/// `size` = length, width, thickness) against the radial side of the curled
+/// index's middle phalanx, the thumb closing onto it. Throws InputError for
+/// other types.
 SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::string& dir);
 bool is_placed_grasp_type(const std::string& type);
 
