@@ -662,10 +662,35 @@ std::string analysis_json(const GraspAnalysis& a) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// Text as an XML attribute value, and as comment text (no "--" inside).
+std::string xml_attribute(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string xml_comment(std::string text) {
+  for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) text.replace(at, 2, "- -");
+  return text;
+}
+
+}  // namespace
+
 std::string grasp_snippet_xml(const GraspAnalysis& a) {
-  std::string xml = "<!-- From the analysis of " + a.file + ": " + a.rule + " -->\n";
+  std::string xml = "<!-- From the analysis of " + xml_comment(a.file + ": " + a.rule) + " -->\n";
   // The glove is a right-hand glove, so the grasp is the right hand's.
-  xml += "<grasp object=\"" + a.object + "\" part=\"" + a.part + "\" hand=\"right\" type=\"" + a.grasp_type + "\"/>\n";
+  xml += "<grasp object=\"" + xml_attribute(a.object) + "\" part=\"" + xml_attribute(a.part) + "\" hand=\"right\" type=\"" +
+         xml_attribute(a.grasp_type) + "\"/>\n";
   return xml;
 }
 
