@@ -3,6 +3,7 @@
 // glove recordings with calibration error and sensor noise, analysed back.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -33,9 +34,19 @@ struct Synthesised {
   Body body;
 };
 
+// One folder per test process: ctest runs the tests of this file in
+// parallel, each as its own process, and they synthesise the same scenes.
 std::string synthesis_dir() {
-  return (std::filesystem::temp_directory_path() / "prehend_analysis_tests").string();
+  return (std::filesystem::temp_directory_path() / ("prehend_analysis_tests_" + std::to_string(::getpid()))).string();
 }
+
+// And it goes when the process ends.
+struct SynthesisDirRemover {
+  ~SynthesisDirRemover() {
+    std::error_code ignored;
+    std::filesystem::remove_all(synthesis_dir(), ignored);
+  }
+} remove_synthesis_dir_at_exit;
 
 // With PREHEND_GLOVE_RUNS=DIR set, each placed grasp's held posture is saved
 // as a run folder DIR/NAME (a one-frame run.prehend and its plan), to look at
