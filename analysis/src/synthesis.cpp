@@ -20,8 +20,6 @@
 namespace prehend {
 namespace {
 
-// The reference body's proportions (as the sweeps use them, plans/src/sweep.cpp).
-constexpr double kStature = 1.75, kHandLength = 0.189, kHandBreadth = 0.0875;
 
 std::string fmt(const char* format, double v) {
   char buf[64];
@@ -54,7 +52,7 @@ class Random {
 std::string scene_xml(const SynthesisCase& c, const Measurements& m) {
   // On the table top (0.90 m), in front of the right shoulder, far enough
   // from the table's front edge (0.20 m) for the fingers to get round it.
-  const double x = -0.18 * m.stature / kStature;
+  const double x = -0.18 * m.stature / kReferenceStature;
   double half_height = 0, half_depth = 0;
   std::string shape;
   if (c.shape == "cylinder") {
@@ -91,14 +89,6 @@ std::string scene_xml(const SynthesisCase& c, const Measurements& m) {
 }
 
 }  // namespace
-
-Measurements measurements_for_hand_length(double hand_length) {
-  Measurements m;
-  m.hand_length = hand_length;
-  m.stature = hand_length / kHandLength * kStature;
-  m.hand_breadth = hand_length / kHandLength * kHandBreadth;
-  return m;
-}
 
 SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir) {
   SynthesizedGrasp g;
@@ -177,7 +167,7 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
   world_from_wrist_rotation.col(2) = world_from_wrist_rotation.col(0).cross(world_from_wrist_rotation.col(1));
   g.world_from_wrist = Eigen::Isometry3d::Identity();
   g.world_from_wrist.linear() = world_from_wrist_rotation;
-  g.world_from_wrist.translation() = Eigen::Vector3d(-0.18 * m.stature / kStature, 1.05, 0.30);
+  g.world_from_wrist.translation() = Eigen::Vector3d(-0.18 * m.stature / kReferenceStature, 1.05, 0.30);
   const JointId wrist = body.joint("r_radiocarpal");
   forward_kinematics(body, state);
   state.world_from_body = g.world_from_wrist * state.world_from_joint[wrist].inverse();

@@ -263,6 +263,14 @@ std::vector<std::string> finger_chain_names(char side) {
   return {s + "_thumb", s + "_index", s + "_middle", s + "_ring", s + "_little"};
 }
 
+Measurements measurements_for_hand_length(double hand_length) {
+  Measurements m;
+  m.hand_length = hand_length;
+  m.stature = hand_length / kReferenceHandLength * kReferenceStature;
+  m.hand_breadth = hand_length / kReferenceHandLength * kReferenceHandBreadth;
+  return m;
+}
+
 int finger_number(std::string_view name) {
   static constexpr std::string_view kNames[] = {"thumb", "index", "middle", "ring", "little"};
   static constexpr std::string_view kNumbers[] = {"1", "2", "3", "4", "5"};

@@ -11,14 +11,12 @@
 #include "prehend/engine/error.h"
 #include "prehend/engine/recording.h"
 #include "prehend/plans/plan.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/plans/run.h"
 
 namespace prehend {
 namespace {
 
-// The reference body's proportions (make_body() at 1.75 m: hand 0.189 m
-// long and 0.0875 m broad), by which a hand length sets the rest.
-constexpr double kStature = 1.75, kHandLength = 0.189, kHandBreadth = 0.0875;
 
 std::string fmt(const char* format, double v) {
   char buf[64];
@@ -30,7 +28,7 @@ std::string fmt(const char* format, double v) {
 // of the human, the product standing on it in front of the right shoulder.
 std::string cell_scene(const SweepCell& c, double friction) {
   const SweepProduct& p = c.product;
-  const double x = -0.18 * c.stature / kStature, z = 0.20 + p.dimension / 2 + 0.04;
+  const double x = -0.18 * c.stature / kReferenceStature, z = 0.20 + p.dimension / 2 + 0.04;
   std::string shape = p.shape == "cylinder"
                           ? "<cylinder radius=\"" + fmt("%.6f", p.dimension / 2) + "\" height=\"" + fmt("%.6f", p.height) + "\"/>"
                           : "<box size=\"" + fmt("%.6f", p.dimension) + " " + fmt("%.6f", p.height) + " " + fmt("%.6f", p.dimension) + "\"/>";
@@ -93,7 +91,8 @@ std::vector<SweepCell> run_sweep(const SweepOptions& o) {
   if (o.jobs < 1) throw InputError("sweep: jobs must be at least 1");
   std::vector<SweepCell> cells;
   for (double hl : o.hand_lengths) {
-    const double stature = hl / kHandLength * kStature;
+    const Measurements m = measurements_for_hand_length(hl);
+    const double stature = m.stature;
     if (stature < 1.2 || stature > 2.3)
       throw InputError("sweep: a hand " + fmt("%.3f", hl) + " m long gives a stature of " + fmt("%.2f", stature) +
                        " m, outside 1.20 .. 2.30 m");
@@ -101,7 +100,7 @@ std::vector<SweepCell> run_sweep(const SweepOptions& o) {
       if (p.shape != "cylinder" && p.shape != "prism") throw InputError("sweep: unknown product shape '" + p.shape + "'");
       SweepCell c;
       c.hand_length = hl;
-      c.hand_breadth = hl / kHandLength * kHandBreadth;
+      c.hand_breadth = m.hand_breadth;
       c.stature = stature;
       c.product = p;
       c.grasp_type = o.grasp_type;

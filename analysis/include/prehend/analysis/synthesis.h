@@ -32,9 +32,6 @@ struct SynthesisCase {
   std::string part;  ///< for the reach; empty: the object's own choice
 };
 
-/// The reference body's proportions (make_body() at 1.75 m).
-Measurements measurements_for_hand_length(double hand_length);
-
 struct SynthesizedGrasp {
   SynthesisCase what;
   std::string scene_file;  ///< the generated scene (kept: the analysis replays in it)

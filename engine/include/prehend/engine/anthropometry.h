@@ -47,6 +47,12 @@ Body make_body(const Measurements& requested = {},
 /// Names of the hand chains of one side, thumb first: "r_thumb", "r_index", ...
 std::vector<std::string> finger_chain_names(char side);
 
+/// The reference body's proportions (make_body() at 1.75 m: a hand 0.189 m
+/// long and 0.0875 m broad), by which a hand length alone sets a human: for
+/// populations of hand sizes (sweeps, synthesised glove recordings).
+inline constexpr double kReferenceStature = 1.75, kReferenceHandLength = 0.189, kReferenceHandBreadth = 0.0875;
+Measurements measurements_for_hand_length(double hand_length);
+
 /// A finger's number (1 thumb ... 5 little) from its name ("thumb", "index",
 /// "middle", "ring", "little") or its number as text; 0 when it is neither.
 int finger_number(std::string_view name);
