@@ -234,13 +234,7 @@ std::vector<GraspTarget> box_pinch_candidates(const Body& body, const BodyState&
 std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& state, char side,
                                           const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const HandPostures postures = hand_postures(body, side, type);
-  BodyState rest(body);
-  const auto names = finger_chain_names(side);
-  std::size_t k = 0;
-  for (const std::string& n : names)
-    for (DofId d : body.chain(n).dofs) rest.q[d] = postures.preshape[k++];
-  body.constrain(rest.q);
-  forward_kinematics(body, rest);
+  const BodyState rest = hand_in_posture(body, side, postures.preshape);
   const JointId wrist = body.chain(std::string(1, side) + "_arm").tip;
   const Eigen::Isometry3d wrist_from_body = rest.world_from_joint[wrist].inverse();
   const std::vector<SensorDef> sensors = hand_sensor_layout(body, side);
@@ -324,13 +318,8 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
 std::vector<GraspTarget> press_candidates(const Body& body, char side, const SceneObject& object,
                                           const GraspPart& part, const GraspType& type) {
   const HandPostures postures = hand_postures(body, side, type);
-  BodyState closed(body);
+  const BodyState closed = hand_in_posture(body, side, postures.closed);
   const auto names = finger_chain_names(side);
-  std::size_t k = 0;
-  for (const std::string& n : names)
-    for (DofId d : body.chain(n).dofs) closed.q[d] = postures.closed[k++];
-  body.constrain(closed.q);
-  forward_kinematics(body, closed);
   const Chain& index = body.chain(names[1]);
   const Eigen::Isometry3d wrist_from_body = closed.world_from_joint[body.chain(std::string(1, side) + "_arm").tip].inverse();
   const Eigen::Vector3d tip = wrist_from_body * world_point(closed, index.tip, index.tip_point);

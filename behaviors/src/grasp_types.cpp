@@ -31,6 +31,16 @@ std::vector<std::string> grasp_type_names() {
 
 namespace prehend {
 
+BodyState hand_in_posture(const Body& body, char side, const std::vector<double>& row) {
+  BodyState s(body);
+  std::size_t k = 0;
+  for (const std::string& n : finger_chain_names(side))
+    for (DofId d : body.chain(n).dofs) s.q[d] = row.at(k++);
+  body.constrain(s.q);
+  forward_kinematics(body, s);
+  return s;
+}
+
 HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant, double opening) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   auto table = [](const std::array<std::vector<double>, 5>& t) {
@@ -59,12 +69,7 @@ HandPostures hand_postures(const Body& body, char side, const GraspType& type, i
   const auto names = finger_chain_names(side);
   const Chain& thumb = body.chain(names[0]);
   const Chain& index = body.chain(names[1]);
-  BodyState s(body);
-  std::size_t k = 0;
-  for (const std::string& n : names)
-    for (DofId d : body.chain(n).dofs) s.q[d] = p.closed[k++];
-  body.constrain(s.q);
-  forward_kinematics(body, s);
+  BodyState s = hand_in_posture(body, side, p.closed);
   Eigen::Vector3d target = world_point(s, index.tip, index.tip_point);
   if (type.meets == PinchMeets::Fingertips) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();

@@ -16,6 +16,7 @@
 
 #include "prehend/engine/body.h"
 #include "prehend/engine/error.h"
+#include "prehend/engine/kinematics.h"
 
 namespace prehend {
 
@@ -82,6 +83,10 @@ struct HandPostures {
 /// `opening` (0..1) opens the pre-shape that far towards wide (for parts
 /// thinner than the pre-shape expects).
 HandPostures hand_postures(const Body& body, char side, const GraspType& type, int thumb_variant = 0, double opening = 0.0);
+
+/// A body at rest with one hand's fingers in `row` (a HandPostures row:
+/// thumb first, each chain in DOF order), constrained, its frames computed.
+BodyState hand_in_posture(const Body& body, char side, const std::vector<double>& row);
 
 /// The taxonomy compiled into the program (assets/grasps/taxonomy.xml).
 const std::vector<GraspType>& grasp_taxonomy();
