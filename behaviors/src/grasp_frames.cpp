@@ -61,6 +61,18 @@ Eigen::Isometry3d palm_frame(const Body& body, char side) {
 
 namespace {
 
+// A pinch or press frame (paper 001 §4.3): x across the part (thumb to
+// index), y the way the hand moves in, z = x × y; `origin` where it sits.
+Eigen::Isometry3d pinch_frame(const Eigen::Vector3d& across, const Eigen::Vector3d& approach,
+                              const Eigen::Vector3d& origin) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().col(0) = across;
+  t.linear().col(1) = approach;
+  t.linear().col(2) = across.cross(approach);
+  t.translation() = origin;
+  return t;
+}
+
 std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& state, char side,
                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
@@ -246,11 +258,7 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
   const Eigen::Vector3d ph = (index - thumb).normalized();
   Eigen::Vector3d ah = mid - ph.dot(mid) * ph;
   ah.normalize();
-  Eigen::Isometry3d wrist_from_tool = Eigen::Isometry3d::Identity();
-  wrist_from_tool.translation() = mid;
-  wrist_from_tool.linear().col(0) = ph;
-  wrist_from_tool.linear().col(1) = ah;
-  wrist_from_tool.linear().col(2) = ph.cross(ah);
+  const Eigen::Isometry3d wrist_from_tool = pinch_frame(ph, ah, mid);
 
   if (part.primitive.kind == PrimitiveKind::Box) {
     // The gap between the thumb and index pads at the pre-shape: the widest
@@ -281,18 +289,12 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
         const Eigen::Vector3d approach = sign * a;
         if (approach.dot(up) > 0.3) continue;  // from below
         for (double along : {0.0, 0.3, -0.3}) {
-          Eigen::Matrix3d r;
-          r.col(0) = p;
-          r.col(1) = approach;
-          r.col(2) = p.cross(approach);
           GraspTarget t;
           t.wrist_from_tool = wrist_from_tool;
-          t.world_from_tool = Eigen::Isometry3d::Identity();
-          t.world_from_tool.linear() = r;
           // Pinch a little on the hand's side of the axis, so that closing
           // fingertips do not run into a table the part lies on.
           const double lift = 0.6 * support_distance(part.primitive, world_from_part.linear().transpose() * (-approach));
-          t.world_from_tool.translation() = centre + along * half * axis - std::min(lift, 0.006) * approach;
+          t.world_from_tool = pinch_frame(p, approach, centre + along * half * axis - std::min(lift, 0.006) * approach);
           t.approach = approach;
           // Thumb nearer the body than the index; approach as preferred.
           const double cost = std::acos(std::clamp(approach.dot(preferred_approach), -1.0, 1.0)) +
@@ -327,11 +329,7 @@ std::vector<GraspTarget> press_candidates(const Body& body, char side, const Sce
   // The tool frame: y along the distal index (where it presses), x across.
   const Eigen::Vector3d ah = (tip - base).normalized();
   const Eigen::Vector3d ph = (Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(ah) * ah).normalized();
-  Eigen::Isometry3d wrist_from_tool = Eigen::Isometry3d::Identity();
-  wrist_from_tool.translation() = tip;
-  wrist_from_tool.linear().col(0) = ph;
-  wrist_from_tool.linear().col(1) = ah;
-  wrist_from_tool.linear().col(2) = ph.cross(ah);
+  const Eigen::Isometry3d wrist_from_tool = pinch_frame(ph, ah, tip);
 
   // The part's outer face: the end of its axis (a box: its axis nearest the
   // way from the object's centre to the part) that faces away from the object.
@@ -356,15 +354,9 @@ std::vector<GraspTarget> press_candidates(const Body& body, char side, const Sce
   for (int i = 0; i < 12; ++i) {
     const double roll = i * 30.0 * kDeg;
     const Eigen::Vector3d across = Eigen::AngleAxisd(roll, approach) * ref;
-    Eigen::Matrix3d r;
-    r.col(0) = across;
-    r.col(1) = approach;
-    r.col(2) = across.cross(approach);
     GraspTarget t;
     t.wrist_from_tool = wrist_from_tool;
-    t.world_from_tool = Eigen::Isometry3d::Identity();
-    t.world_from_tool.linear() = r;
-    t.world_from_tool.translation() = face + 0.001 * approach;  // a millimetre in: the press
+    t.world_from_tool = pinch_frame(across, approach, face + 0.001 * approach);  // a millimetre in: the press
     t.approach = approach;
     t.pinch = true;
     t.across = across;
