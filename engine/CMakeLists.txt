@@ -26,6 +26,7 @@ add_library(prehend_engine
   src/scene.cpp
   src/hand_sensors.cpp
   src/collision_world.cpp
+  src/sphere_mesh_contact.cpp
   src/recording.cpp
   src/draw_list.cpp
   src/renderer.cpp

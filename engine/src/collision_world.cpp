@@ -31,6 +31,7 @@
 #include <tuple>
 
 #include "prehend/engine/error.h"
+#include "sphere_mesh_contact.h"
 
 namespace prehend {
 namespace {
@@ -107,8 +108,10 @@ std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh
   btShapeHull reduced(&full);
   reduced.buildHull(0);
   for (int i = 0; i < reduced.numVertices(); ++i) shapes->hull.addPoint(reduced.getVertexPointer()[i], false);
-  shapes->hull.recalcLocalAabb();
+  // The margin first: the cached box includes it (with Bullet's default
+  // 4 cm, a held glass's box was 15 cm wide and met the counter it had left).
   shapes->hull.setMargin(kShapeMargin);
+  shapes->hull.recalcLocalAabb();
   cache[mesh.get()] = shapes;
   return shapes;
 }
@@ -196,6 +199,23 @@ struct CollisionWorld::Impl {
     int sensor, object;
     Eigen::Vector3d centre;
   };
+  /// A sensor against a mesh object, answered without Bullet's per-triangle
+  /// algorithms (sphere_mesh_contact.h); false when the object is not a
+  /// mesh. `found` tells whether they touch, and then `out` is the contact.
+  static bool mesh_contact(const btCollisionObject& sensor, const btCollisionObject& object, SensorId id,
+                           double tolerance, bool& found, SensorContact& out) {
+    if (object.getCollisionShape()->getShapeType() != TRIANGLE_MESH_SHAPE_PROXYTYPE) return false;
+    detail::SphereMeshContact c;
+    found = detail::deepest_sphere_mesh_contact(*static_cast<const btBvhTriangleMeshShape*>(object.getCollisionShape()),
+                                                object.getWorldTransform(),
+                                                *static_cast<const btSphereShape*>(sensor.getCollisionShape()),
+                                                sensor.getWorldTransform().getOrigin(), c);
+    if (found) {
+      const ContactState state = c.depth > tolerance ? ContactState::Collide : ContactState::Contact;
+      out = {id, object.getUserIndex2(), state, eig(c.point), eig(c.into).normalized(), double(c.depth)};
+    }
+    return true;
+  }
   // Runs the narrow phase only for sensor-object pairs whose relative
   // placement changed; the others' results come from the memo.
   struct Dispatcher : btCollisionDispatcher {
@@ -238,12 +258,19 @@ struct CollisionWorld::Impl {
   std::vector<PairMemos> memo;        // per sensor, for detect()
   std::vector<PairMemos> query_memo;  // per sensor, for query()
   std::vector<btCollisionObject*> overlapping;    // query() scratch
-  std::vector<SensorContact> remembered;    // this pass: pairs answered from the memo
+  std::vector<SensorContact> answered;      // this pass: pairs answered from the memo or without manifolds
   std::vector<Pending> computed;            // this pass: pairs sent to the narrow phase
   double tolerance = 0.0;                   // the world's, for the near callback
 };
 
 void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info) {
+  // btDbvtBroadphase drops the pairs whose boxes have parted only a few per
+  // pass, so the cache holds stale ones for many ticks (a lifted glass and
+  // the counter it left, 120 ticks of hull-triangle tests finding nothing):
+  // a pair whose boxes do not overlap has nothing to find.
+  if (!TestAabbAgainstAabb2(pair.m_pProxy0->m_aabbMin, pair.m_pProxy0->m_aabbMax, pair.m_pProxy1->m_aabbMin,
+                            pair.m_pProxy1->m_aabbMax))
+    return;
   Impl& impl = *static_cast<Dispatcher&>(d).impl;
   const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
   const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
@@ -252,10 +279,16 @@ void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionD
     const int sensor = b->getUserIndex2(), object = a->getUserIndex2();
     const Eigen::Vector3d centre = eig(a->getWorldTransform().invXform(b->getWorldTransform().getOrigin()));
     if (const PairMemo* m = impl.memo[sensor].find(object, centre)) {
-      PairMemos::recall(*m, sensor, a->getWorldTransform(), impl.tolerance, impl.remembered);
+      PairMemos::recall(*m, sensor, a->getWorldTransform(), impl.tolerance, impl.answered);
       return;
     }
     impl.computed.push_back({sensor, object, centre});
+    bool touching = false;
+    SensorContact contact;
+    if (mesh_contact(*b, *a, sensor, impl.tolerance, touching, contact)) {
+      if (touching) impl.answered.push_back(contact);
+      return;
+    }
   }
   btCollisionDispatcher::defaultNearCallback(pair, d, info);
 }
@@ -416,7 +449,7 @@ void CollisionWorld::detect() {
 
   btDispatcher& dispatcher = impl_->dispatcher;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
-  impl_->remembered.clear();
+  impl_->answered.clear();
   impl_->computed.clear();
   impl_->world.performDiscreteCollisionDetection();
 
@@ -456,8 +489,8 @@ void CollisionWorld::detect() {
       object_contacts_.push_back({held->getUserIndex2(), other->getUserIndex2(), state, point, into.normalized(), depth});
     }
   }
-  // The remembered answers join the narrow phase's (a pair has one or the other).
-  contacts_.insert(contacts_.end(), impl_->remembered.begin(), impl_->remembered.end());
+  // The memo's and the meshes' answers join the narrow phase's (a pair has one or the other).
+  contacts_.insert(contacts_.end(), impl_->answered.begin(), impl_->answered.end());
   auto by_pair = [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); };
   std::sort(contacts_.begin(), contacts_.end(), by_pair);
   // Remember what the narrow phase found (or did not) for the pairs it ran.
@@ -585,6 +618,13 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
       const Eigen::Vector3d centre = eig(other->getWorldTransform().invXform(t.getOrigin()));
       if (const Impl::PairMemo* m = memo.find(oid, centre)) {
         Impl::PairMemos::recall(*m, id, other->getWorldTransform(), tolerance_, out);
+        continue;
+      }
+      bool touching = false;
+      SensorContact contact;
+      if (Impl::mesh_contact(object, *other, id, tolerance_, touching, contact)) {
+        if (touching) out.push_back(contact);
+        memo.remember(oid, centre, touching ? &out.back() : nullptr, other->getWorldTransform());
         continue;
       }
       DeepestPerObject callback;

@@ -149,6 +149,87 @@ TEST(SensorContactStates, ManyTrianglesGiveOneContactPerObject) {
   EXPECT_NEAR(world.contacts()[0].point.x(), 0.035, 2e-4);
 }
 
+// Closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision
+// Detection §5.1.5): the oracle for the sensor-mesh answers below.
+Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+  const Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Every triangle of the mesh, by brute force: a sensor touches a mesh when
+// its centre is within one radius of some triangle, and the answer is the
+// nearest point (the deepest overlap), whichever of the pass and the query
+// gives it.
+TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
+  const auto mesh = cylinder_mesh(0.035, 0.12, 48);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Vector3d(0.1, 0.9, 0.3);
+  pose.linear() = Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Scene s = one_object(mesh);
+  s.objects[0].world_from_object = pose;
+  CollisionWorld world(s);
+  LoneSensor probe;
+  const double r = 0.008;
+  const SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Segment, 2, 'r'};
+  const SensorId id = world.add_sensors(0, std::span(&def, 1));
+  std::vector<SensorContact> queried;
+  std::uint32_t seed = 20261212;
+  auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / double(1 << 24);
+  };
+  int touching = 0;
+  for (int k = 0; k < 400; ++k) {
+    // Centres in a shell around the surface, from inside the wall to 1 cm out.
+    const double a = 2 * EIGEN_PI * uniform(), y = -0.07 + 0.14 * uniform();
+    const double rho = 0.024 + 0.02 * uniform();
+    const Vector3d local(rho * std::cos(a), y, rho * std::sin(a));
+    probe.place(pose * local);
+    world.update_human(0, probe.state);
+    world.detect();
+    world.query(std::span(&id, 1), probe.state, queried);
+    double nearest = 1e9;
+    Vector3d at = Vector3d::Zero();
+    for (const auto& t : mesh->triangles) {
+      const Vector3d q = closest_on_triangle(local, mesh->vertices[t[0]], mesh->vertices[t[1]], mesh->vertices[t[2]]);
+      if ((q - local).norm() < nearest) {
+        nearest = (q - local).norm();
+        at = q;
+      }
+    }
+    if (std::abs(nearest - r) < 1e-9) continue;  // grazing: either answer is right
+    const bool expected = nearest < r;
+    ASSERT_EQ(world.contacts().size(), expected ? 1u : 0u) << "centre " << local.transpose() << ", nearest " << nearest;
+    ASSERT_EQ(queried.size(), expected ? 1u : 0u);
+    if (!expected) continue;
+    ++touching;
+    for (const SensorContact& c : {world.contacts()[0], queried[0]}) {
+      EXPECT_NEAR(c.depth, r - nearest, 1e-9);
+      EXPECT_LT((c.point - pose * at).norm(), 1e-9);
+      EXPECT_EQ(c.state, r - nearest > s.tolerance ? ContactState::Collide : ContactState::Contact);
+      if (nearest > 1e-6) {
+        EXPECT_GT(c.normal.dot((pose * at - pose * local).normalized()), 1 - 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(touching, 100);  // the shell is mostly within reach of the wall
+}
+
 // A pass remembers each sensor-object answer with the sensor's centre in
 // the object's frame: the same relative placement must give the same answer
 // carried along with the object, any other placement a fresh one.

@@ -1,0 +1,30 @@
+// A sensor sphere against a triangle mesh, the deepest point only.
+//
+// Bullet's own path for a sphere against a btBvhTriangleMeshShape
+// (btConvexConcaveCollisionAlgorithm) makes, for every triangle the BVH
+// reports, a triangle shape, a collision-object wrapper and a pooled
+// sphere-triangle algorithm, and feeds each point through a persistent
+// manifold that the pass then searches for the deepest one: most of a
+// tick's collision time went there, not into the geometry. This walks the
+// same Bullet BVH (processAllTriangles) and runs the same exact test
+// (SphereTriangleDetector::collide) on each triangle, keeping the deepest.
+
+#pragma once
+
+#include <btBulletCollisionCommon.h>
+
+namespace prehend::detail {
+
+struct SphereMeshContact {
+  btVector3 point;   ///< on the mesh, world frame
+  btVector3 into;    ///< unit, from the sphere into the mesh, world frame
+  btScalar depth;    ///< how far the sphere overlaps the mesh (>= 0)
+};
+
+/// The deepest point where `sphere`, centred at `centre` (world), touches
+/// or overlaps `mesh` placed at `world_from_mesh`; false when it does not
+/// (distance > 0). Triangles count from either side, as in Bullet.
+bool deepest_sphere_mesh_contact(const btBvhTriangleMeshShape& mesh, const btTransform& world_from_mesh,
+                                 const btSphereShape& sphere, const btVector3& centre, SphereMeshContact& out);
+
+}  // namespace prehend::detail
