@@ -8,7 +8,11 @@ BodyState::BodyState(const Body& body)
     : q(Eigen::VectorXd::Zero(body.dof_count())),
       world_from_joint(body.joint_count(), Eigen::Isometry3d::Identity()),
       parent_from_joint_cache(body.joint_count()),
-      q_of_cache(Eigen::VectorXd::Zero(body.dof_count())) {
+      q_of_cache(Eigen::VectorXd::Zero(body.dof_count())),
+      world_stamp(body.joint_count(), 0),
+      // No joint was made from anything yet: the first pass makes them all.
+      parent_stamp_of(body.joint_count(), ~std::uint64_t{0}),
+      body_of_cache(world_from_body) {
   for (JointId j = 0; j < body.joint_count(); ++j) parent_from_joint_cache[j] = parent_from_joint(body, j, q.data() + body.first_dof(j));
 }
 
@@ -25,7 +29,17 @@ Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q
 
 namespace {
 
-inline void update_joint(const Body& body, JointId j, BodyState& state) {
+// Brings the stamp of the roots' parent, world_from_body, up to date.
+void check_body(BodyState& state) {
+  if (state.world_from_body.matrix() == state.body_of_cache.matrix()) return;
+  state.body_of_cache = state.world_from_body;
+  state.body_stamp = ++state.last_stamp;
+}
+
+// `force`: make world_from_joint[j] even if nothing it depends on changed
+// (a subtree's root, whose parent may have been set from outside); its
+// stamp then changes only if the result did.
+inline void update_joint(const Body& body, JointId j, BodyState& state, bool force = false) {
   const DofId first = body.first_dof(j);
   const int count = body.joint_dof_count(j);
   bool same = true;
@@ -34,19 +48,28 @@ inline void update_joint(const Body& body, JointId j, BodyState& state) {
     state.parent_from_joint_cache[j] = parent_from_joint(body, j, state.q.data() + first);
     for (int k = 0; k < count; ++k) state.q_of_cache[first + k] = state.q[first + k];
   }
-  const Eigen::Isometry3d& local = state.parent_from_joint_cache[j];
   const JointId p = body.parent(j);
-  state.world_from_joint[j] = (p == kNoParent ? state.world_from_body : state.world_from_joint[p]) * local;
+  const std::uint64_t parent_stamp = p == kNoParent ? state.body_stamp : state.world_stamp[p];
+  if (same && !force && parent_stamp == state.parent_stamp_of[j]) return;  // as it was made
+  const Eigen::Isometry3d& local = state.parent_from_joint_cache[j];
+  const Eigen::Isometry3d world = (p == kNoParent ? state.world_from_body : state.world_from_joint[p]) * local;
+  state.parent_stamp_of[j] = parent_stamp;
+  if (force && world.matrix() == state.world_from_joint[j].matrix() && state.world_stamp[j] != 0) return;
+  state.world_from_joint[j] = world;
+  state.world_stamp[j] = ++state.last_stamp;
 }
 
 }  // namespace
 
 void forward_kinematics(const Body& body, BodyState& state) {
+  check_body(state);
   for (JointId j = 0; j < body.joint_count(); ++j) update_joint(body, j, state);
 }
 
 void update_subtree(const Body& body, JointId first, BodyState& state) {
-  for (JointId j = first; j < body.subtree_end(first); ++j) update_joint(body, j, state);
+  check_body(state);
+  update_joint(body, first, state, true);
+  for (JointId j = first + 1; j < body.subtree_end(first); ++j) update_joint(body, j, state);
 }
 
 Eigen::Vector3d dof_world_axis(const Body& body, const BodyState& state, DofId d) {

@@ -83,6 +83,77 @@ TEST_F(Kinematics, SubtreeUpdateMatchesFullForwardKinematics) {
     EXPECT_TRUE(partial.world_from_joint[j].isApprox(state_.world_from_joint[j], 1e-14)) << body_.joint_name(j);
 }
 
+// Forward kinematics keeps what did not change (local transforms keyed on q,
+// world transforms on their parent's stamp). Whatever sequence of changes
+// and partial updates a state goes through, each pass must equal a fresh
+// state's full pass bit for bit: moved DOFs anywhere in the tree, the body
+// frame moved, states copied, a subtree's parent copied in from another
+// state (the motor programs' look-ahead) and back.
+TEST_F(Kinematics, KeptTransformsEqualAFreshPassAfterAnySequenceOfChanges) {
+  std::mt19937_64 rng(20261212);
+  auto expect_fresh = [&](const BodyState& s, const char* what, int step) {
+    BodyState fresh(body_);
+    fresh.q = s.q;
+    fresh.world_from_body = s.world_from_body;
+    forward_kinematics(body_, fresh);
+    for (JointId j = 0; j < body_.joint_count(); ++j)
+      ASSERT_EQ(s.world_from_joint[j].matrix(), fresh.world_from_joint[j].matrix())
+          << what << " at step " << step << ", joint " << body_.joint_name(j);
+  };
+  const char* chains[] = {"r_arm", "l_arm", "r_index", "r_thumb", "l_middle"};
+  BodyState other(body_);
+  forward_kinematics(body_, state_);
+  forward_kinematics(body_, other);
+  for (int step = 0; step < 300; ++step) {
+    const Chain& chain = body_.chain(chains[rng() % 5]);
+    switch (rng() % 5) {
+      case 0:  // DOFs of a chain move
+        test::randomize(body_, chain.dofs, rng, state_.q);
+        forward_kinematics(body_, state_);
+        expect_fresh(state_, "a chain moved", step);
+        break;
+      case 1:  // the body moves
+        state_.world_from_body.translation() += Vector3d(0.01, 0, -0.02);
+        state_.world_from_body.rotate(Eigen::AngleAxisd(0.1, Vector3d::UnitY()));
+        forward_kinematics(body_, state_);
+        expect_fresh(state_, "the body moved", step);
+        break;
+      case 2: {  // a finger alone, as the finger programs do
+        const Chain& finger = body_.chain(rng() % 2 ? "r_index" : "r_thumb");
+        test::randomize(body_, finger.dofs, rng, state_.q);
+        update_subtree(body_, finger.joints.front(), state_);
+        expect_fresh(state_, "a finger moved alone", step);
+        break;
+      }
+      case 3: {  // the look-ahead: another state's parent transform copied in
+        const JointId base = body_.chain("r_index").joints.front();
+        other.q = state_.q;  // the finger's own values as they were, or not
+        if (rng() % 2) test::randomize(body_, body_.chain("r_index").dofs, rng, other.q);
+        other.world_from_body = state_.world_from_body;
+        other.world_from_joint[body_.parent(base)] = state_.world_from_joint[body_.parent(base)];
+        update_subtree(body_, base, other);
+        BodyState fresh(body_);
+        fresh.q = other.q;
+        fresh.world_from_body = other.world_from_body;
+        forward_kinematics(body_, fresh);
+        for (JointId j = base; j < body_.subtree_end(base); ++j)
+          ASSERT_EQ(other.world_from_joint[j].matrix(), fresh.world_from_joint[j].matrix())
+              << "look-ahead at step " << step << ", joint " << body_.joint_name(j);
+        forward_kinematics(body_, other);
+        expect_fresh(other, "after a look-ahead", step);
+        break;
+      }
+      default:  // a copy goes its own way
+        other = state_;
+        test::randomize(body_, chain.dofs, rng, other.q);
+        forward_kinematics(body_, other);
+        expect_fresh(other, "a copy moved", step);
+        forward_kinematics(body_, state_);
+        expect_fresh(state_, "the original after its copy moved", step);
+    }
+  }
+}
+
 // Position and rotation of a frame as a function of q, for finite differences.
 struct Sample {
   Vector3d p;

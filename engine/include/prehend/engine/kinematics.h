@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <vector>
 
 #include "prehend/engine/body.h"
@@ -27,6 +28,17 @@ struct BodyState {
   /// compositions, not 77 rotations (a cache keyed on q: always consistent).
   std::vector<Eigen::Isometry3d> parent_from_joint_cache;
   Eigen::VectorXd q_of_cache;
+
+  /// Which world transforms are current: each joint's stamp changes when its
+  /// world_from_joint is made anew, and a joint whose local transform and
+  /// parent's stamp are as they were when it was made keeps it (a pass where
+  /// only a finger moves composes that finger, not 77 joints). Roots follow
+  /// world_from_body, compared with the copy they were made from.
+  std::vector<std::uint64_t> world_stamp;
+  std::vector<std::uint64_t> parent_stamp_of;  ///< the parent's stamp (or body_stamp) each joint was made from
+  Eigen::Isometry3d body_of_cache;
+  std::uint64_t body_stamp = 0;
+  std::uint64_t last_stamp = 0;
 };
 
 /// parent_from_joint for joint j given that joint's DOF values q_joint
@@ -37,7 +49,8 @@ Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q
 void forward_kinematics(const Body& body, BodyState& state);
 
 /// World transforms of joint `first` and all its descendants only; the parent
-/// of `first` must be up to date. A finger chain recomputed alone costs a few
+/// of `first` must be up to date (it may have been copied in from another
+/// state: `first` is always made anew, and its descendants when it changed). A finger chain recomputed alone costs a few
 /// joints, not the whole body (used by finger IK and contact bisection).
 void update_subtree(const Body& body, JointId first, BodyState& state);
 
