@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <span>
@@ -30,9 +31,18 @@ double support_distance(const Primitive& p, const Eigen::Vector3d& d) {
   return 0.0;
 }
 
+// Sorted by cost, equal costs in the order they were made. The order is
+// found on indices: a GraspTarget is a few hundred bytes, and moving
+// thousands of them through a merge sort was a tenth of a reach's planning.
 std::vector<GraspTarget> most_natural_first(std::vector<GraspTarget> targets) {
-  std::stable_sort(targets.begin(), targets.end(), [](const GraspTarget& a, const GraspTarget& b) { return a.cost < b.cost; });
-  return targets;
+  std::vector<std::uint32_t> order(targets.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return targets[a].cost < targets[b].cost; });
+  std::vector<GraspTarget> sorted;
+  sorted.reserve(targets.size());
+  for (std::uint32_t i : order) sorted.push_back(std::move(targets[i]));
+  return sorted;
 }
 
 }  // namespace

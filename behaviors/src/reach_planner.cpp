@@ -7,6 +7,8 @@
 #include "reach_planner.h"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cstdio>
 
 #include "hand_support.h"
@@ -180,34 +182,57 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // Candidates of every lean, most natural first; leaning costs a little.
   constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
   std::vector<BodyState> leaned_states;
-  // Candidates are (cost, pose, lean) keys: thousands of them are sorted,
-  // and few are ever looked at.
+  // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
+  // lean then pose order. The poses come sorted by cost and a lean adds the
+  // same to each, so the five lists are merged as they are consumed: of
+  // thousands of candidates, a few dozen are ever looked at.
   struct Candidate {
     double cost;
     int pose, lean;
   };
-  std::vector<Candidate> candidates;
   // The candidate poses depend on the part, not on the lean: made once.
   const std::vector<GraspTarget> poses = grasp_candidates(body, now, side, object, part, type);
-  candidates.reserve(5 * poses.size());
+  assert(std::is_sorted(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; }));
   for (int l = 0; l < 5; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
     body.constrain(state.q);
     forward_kinematics(body, state);
-    for (std::size_t p = 0; p < poses.size(); ++p)
-      candidates.push_back({poses[p].cost + 0.006 * kLeans[l], static_cast<int>(p), l});
     leaned_states.push_back(std::move(state));
   }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  ik_failed.assign(candidates.size(), 0);
+  std::array<std::size_t, 5> cursor{};
+  auto next_candidate = [&](Candidate& out) {
+    int best = -1;
+    double best_cost = 0.0;
+    for (int l = 0; l < 5; ++l) {
+      if (cursor[l] == poses.size()) continue;
+      const double cost = poses[cursor[l]].cost + 0.006 * kLeans[l];
+      if (best < 0 || cost < best_cost) {
+        best = l;
+        best_cost = cost;
+      }
+    }
+    if (best < 0) return false;
+    out = {best_cost, static_cast<int>(cursor[best]++), best};
+    return true;
+  };
+  std::vector<Candidate> tried;  // in the order the first pass met them
   for (int pass = 0; pass < 2 && path.empty(); ++pass) {
-    for (std::size_t i = 0; i < candidates.size() && path.empty(); ++i) {
-      if (pass == 1 && !ik_failed[i]) continue;
-      GraspTarget c = poses[candidates[i].pose];
-      c.cost = candidates[i].cost;
-      const BodyState& state = leaned_states[candidates[i].lean];
-      const double lean = kLeans[candidates[i].lean];
+    for (std::size_t i = 0; path.empty(); ++i) {
+      if (pass == 0) {
+        Candidate next;
+        if (!next_candidate(next)) break;
+        tried.push_back(next);
+        ik_failed.push_back(0);
+      } else {
+        if (i == tried.size()) break;
+        if (!ik_failed[i]) continue;
+      }
+      const Candidate& candidate = tried[i];
+      GraspTarget c = poses[candidate.pose];
+      c.cost = candidate.cost;
+      const BodyState& state = leaned_states[candidate.lean];
+      const double lean = kLeans[candidate.lean];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, pass == 0 ? first_try : start);
