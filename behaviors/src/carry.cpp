@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <functional>
 
+#include "prehend/behaviors/dichotomy.h"
 #include "hand_support.h"
 #include "prehend/behaviors/behaviors.h"
+#include "prehend/engine/arm_ik.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
@@ -143,8 +145,23 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   const BodyState& state = *ctx.actor.state;
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);
-  // As far back as the arm goes: any end is accepted.
-  move_ = run(ctx, move_wrist(ctx, hand, "withdraw", 0.25 * back + Eigen::Vector3d(0, 0.05, 0), 0.4 * p_.duration, 1.0, 3.2));
+  const Eigen::Vector3d full = 0.25 * back + Eigen::Vector3d(0, 0.05, 0);
+  // As far back as the arm reaches, found by dichotomy to 2% of the way
+  // (paper 001 §4.3): a goal beyond reach had the IK chase it along the
+  // joint limits every tick, and the wrist flailed by 15 deg in 50 ms.
+  const ArmIk ik(*ctx.actor.body, *hand.arm);
+  IkOptions track;
+  track.max_attempts = 1;
+  const Eigen::Isometry3d from = wrist_pose(ctx, hand);
+  auto reaches = [&](double shortfall) {
+    Eigen::Isometry3d goal = from;
+    goal.translation() += (1.0 - shortfall) * full;
+    Eigen::VectorXd q = state.q;
+    return ik.solve(state, goal, q, track).converged();
+  };
+  const double shortfall = nearest_clear_offset(reaches, 0.0, 1.0, 0.02).value_or(1.0);
+  // Any end is accepted: the arm follows as far as it can.
+  move_ = run(ctx, move_wrist(ctx, hand, "withdraw", (1.0 - shortfall) * full, 0.4 * p_.duration, 1.0, 3.2));
 }
 
 void RetractBehavior::on_update(BehaviorContext& ctx) {

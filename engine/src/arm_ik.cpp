@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "prehend/engine/error.h"
+#include "axis_rotation.h"
 #include "halton.h"
 
 namespace prehend {
@@ -92,7 +93,7 @@ struct ArmIkKernel {
       while (joint < ik.joint_of_dof_[k]) p += r * ik.offset_[++joint];
       w[k] = r * ik.axis_[k];
       pivot[k] = p;
-      r = r * Eigen::AngleAxisd(x[k], ik.axis_[k]).toRotationMatrix();
+      detail::rotate_about(r, ik.axis_[k], x[k]);
     }
     for (++joint; joint < static_cast<int>(ik.offset_.size()); ++joint) p += r * ik.offset_[joint];
     Eigen::Isometry3d tool;

@@ -85,6 +85,7 @@ struct MeshShapes {
   btTriangleMesh triangles{true, false};
   std::unique_ptr<btBvhTriangleMeshShape> bvh;
   btConvexHullShape hull;
+  btScalar threshold = 0;  // detail::contact_threshold of the BVH shape
 };
 
 std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh>& mesh) {
@@ -100,6 +101,7 @@ std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh
   for (const auto& t : mesh->triangles)
     shapes->triangles.addTriangle(bt(mesh->vertices[t[0]]), bt(mesh->vertices[t[1]]), bt(mesh->vertices[t[2]]));
   shapes->bvh = std::make_unique<btBvhTriangleMeshShape>(&shapes->triangles, true);
+  shapes->threshold = detail::contact_threshold(*shapes->bvh);
   // The hull of all vertices, then reduced to its corners (btShapeHull,
   // at most a few dozen): a held object's support mapping runs every tick.
   btConvexHullShape full;
@@ -150,6 +152,7 @@ struct CollisionWorld::Impl {
   struct Sensor {
     std::unique_ptr<btSphereShape> shape;
     btCollisionObject object;
+    btScalar threshold;  // detail::contact_threshold of the shape
   };
 
   // What a sensor met in an object, in the object's frame, and where the
@@ -202,16 +205,16 @@ struct CollisionWorld::Impl {
   /// A sensor against a mesh object, answered without Bullet's per-triangle
   /// algorithms (sphere_mesh_contact.h); false when the object is not a
   /// mesh. `found` tells whether they touch, and then `out` is the contact.
-  static bool mesh_contact(const btCollisionObject& sensor, const btCollisionObject& object, SensorId id,
-                           double tolerance, bool& found, SensorContact& out) {
-    if (object.getCollisionShape()->getShapeType() != TRIANGLE_MESH_SHAPE_PROXYTYPE) return false;
+  bool mesh_contact(SensorId id, const btCollisionObject& object, double tol, bool& found, SensorContact& out) const {
+    const Body& body = *objects[object.getUserIndex2()];
+    if (!body.mesh) return false;
+    const Sensor& sensor = *sensors[id];
     detail::SphereMeshContact c;
-    found = detail::deepest_sphere_mesh_contact(*static_cast<const btBvhTriangleMeshShape*>(object.getCollisionShape()),
-                                                object.getWorldTransform(),
-                                                *static_cast<const btSphereShape*>(sensor.getCollisionShape()),
-                                                sensor.getWorldTransform().getOrigin(), c);
+    found = detail::deepest_sphere_mesh_contact(*body.mesh->bvh, object.getWorldTransform(), *sensor.shape,
+                                                sensor.object.getWorldTransform().getOrigin(),
+                                                btMin(sensor.threshold, body.mesh->threshold), c);
     if (found) {
-      const ContactState state = c.depth > tolerance ? ContactState::Collide : ContactState::Contact;
+      const ContactState state = c.depth > tol ? ContactState::Collide : ContactState::Contact;
       out = {id, object.getUserIndex2(), state, eig(c.point), eig(c.into).normalized(), double(c.depth)};
     }
     return true;
@@ -285,7 +288,7 @@ void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionD
     impl.computed.push_back({sensor, object, centre});
     bool touching = false;
     SensorContact contact;
-    if (mesh_contact(*b, *a, sensor, impl.tolerance, touching, contact)) {
+    if (impl.mesh_contact(sensor, *a, impl.tolerance, touching, contact)) {
       if (touching) impl.answered.push_back(contact);
       return;
     }
@@ -357,6 +360,7 @@ SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs)
     if (!(def.radius > 0.0)) throw InputError("sensor '" + def.name + "' needs a positive radius");
     auto s = std::make_unique<Impl::Sensor>();
     s->shape = std::make_unique<btSphereShape>(btScalar(def.radius));
+    s->threshold = detail::contact_threshold(*s->shape);
     s->object.setCollisionShape(s->shape.get());
     s->object.setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
     s->object.setActivationState(DISABLE_DEACTIVATION);
@@ -622,7 +626,7 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
       }
       bool touching = false;
       SensorContact contact;
-      if (Impl::mesh_contact(object, *other, id, tolerance_, touching, contact)) {
+      if (impl_->mesh_contact(id, *other, tolerance_, touching, contact)) {
         if (touching) out.push_back(contact);
         memo.remember(oid, centre, touching ? &out.back() : nullptr, other->getWorldTransform());
         continue;

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "axis_rotation.h"
+
 namespace prehend {
 
 BodyState::BodyState(const Body& body)
@@ -22,7 +24,7 @@ Eigen::Isometry3d parent_from_joint(const Body& body, JointId j, const double* q
   const DofId first = body.first_dof(j);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   for (int k = 0; k < body.joint_dof_count(j); ++k)
-    if (q_joint[k] != 0.0) r = r * Eigen::AngleAxisd(q_joint[k], body.dof_axis(first + k)).toRotationMatrix();
+    if (q_joint[k] != 0.0) detail::rotate_about(r, body.dof_axis(first + k), q_joint[k]);
   t.linear() = r;
   return t;
 }
@@ -77,7 +79,7 @@ Eigen::Vector3d dof_world_axis(const Body& body, const BodyState& state, DofId d
   const JointId p = body.parent(j);
   Eigen::Matrix3d r = p == kNoParent ? state.world_from_body.linear() : state.world_from_joint[p].linear();
   const DofId first = body.first_dof(j);
-  for (DofId k = first; k < d; ++k) r = r * Eigen::AngleAxisd(state.q[k], body.dof_axis(k)).toRotationMatrix();
+  for (DofId k = first; k < d; ++k) detail::rotate_about(r, body.dof_axis(k), state.q[k]);
   return r * body.dof_axis(d);
 }
 

@@ -40,12 +40,15 @@ struct DeepestTriangle : btTriangleCallback {
 
 }  // namespace
 
+btScalar contact_threshold(const btCollisionShape& shape) {
+  return shape.getContactBreakingThreshold(gContactBreakingThreshold);
+}
+
 bool deepest_sphere_mesh_contact(const btBvhTriangleMeshShape& mesh, const btTransform& world_from_mesh,
-                                 const btSphereShape& sphere, const btVector3& centre, SphereMeshContact& out) {
-  // The threshold Bullet's dispatcher gives this pair's manifold; the test
-  // reports separations up to it, which are dropped here as they were there.
-  const btScalar threshold = btMin(sphere.getContactBreakingThreshold(gContactBreakingThreshold),
-                                   mesh.getContactBreakingThreshold(gContactBreakingThreshold));
+                                 const btSphereShape& sphere, const btVector3& centre, btScalar threshold,
+                                 SphereMeshContact& out) {
+  // Separations up to the threshold are reported by the test and dropped
+  // here, as the manifold path dropped them.
   const btVector3 local = world_from_mesh.invXform(centre);
   // SphereTriangleDetector reads the radius through a non-const pointer
   // but does not change the shape.

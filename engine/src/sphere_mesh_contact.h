@@ -21,10 +21,18 @@ struct SphereMeshContact {
   btScalar depth;    ///< how far the sphere overlaps the mesh (>= 0)
 };
 
+/// The contact threshold Bullet's dispatcher gives a manifold between two
+/// shapes (the smaller of their relative thresholds): the sphere-triangle
+/// test reports separations up to it. A shape's is a virtual walk to its
+/// bounds, so callers work it out once per shape.
+btScalar contact_threshold(const btCollisionShape& shape);
+
 /// The deepest point where `sphere`, centred at `centre` (world), touches
 /// or overlaps `mesh` placed at `world_from_mesh`; false when it does not
 /// (distance > 0). Triangles count from either side, as in Bullet.
+/// `threshold`: the smaller of the two shapes' contact_threshold().
 bool deepest_sphere_mesh_contact(const btBvhTriangleMeshShape& mesh, const btTransform& world_from_mesh,
-                                 const btSphereShape& sphere, const btVector3& centre, SphereMeshContact& out);
+                                 const btSphereShape& sphere, const btVector3& centre, btScalar threshold,
+                                 SphereMeshContact& out);
 
 }  // namespace prehend::detail

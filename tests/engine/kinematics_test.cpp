@@ -83,6 +83,31 @@ TEST_F(Kinematics, SubtreeUpdateMatchesFullForwardKinematics) {
     EXPECT_TRUE(partial.world_from_joint[j].isApprox(state_.world_from_joint[j], 1e-14)) << body_.joint_name(j);
 }
 
+// parent_from_joint turns about principal axes by mixing two columns
+// (axis_rotation.h) and about the others by Rodrigues: both must be the
+// rotation the axis-angle definition gives, to rounding.
+TEST_F(Kinematics, LocalTransformsAreTheAxisAngleProducts) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-2.5, 2.5);
+  int principal = 0;
+  for (JointId j = 0; j < body_.joint_count(); ++j) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> q(body_.joint_dof_count(j));
+      Eigen::Matrix3d expected = Eigen::Matrix3d::Identity();
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        q[k] = angle(rng);
+        const Vector3d axis = body_.dof_axis(body_.first_dof(j) + static_cast<DofId>(k));
+        expected = expected * Eigen::AngleAxisd(q[k], axis).toRotationMatrix();
+        if (trial == 0 && (axis.cwiseAbs().maxCoeff() == 1.0)) ++principal;
+      }
+      const Eigen::Isometry3d t = parent_from_joint(body_, j, q.data());
+      EXPECT_LT((t.linear() - expected).cwiseAbs().maxCoeff(), 1e-15) << body_.joint_name(j);
+      EXPECT_EQ(t.translation(), body_.offset(j));
+    }
+  }
+  EXPECT_GT(principal, 60);  // most axes take the two-column path
+}
+
 // Forward kinematics keeps what did not change (local transforms keyed on q,
 // world transforms on their parent's stamp). Whatever sequence of changes
 // and partial updates a state goes through, each pass must equal a fresh
