@@ -40,6 +40,8 @@ std::unique_ptr<ReachProgram> move_wrist(const BehaviorContext& ctx, const Hand&
   auto p = std::make_unique<ReachProgram>(std::move(name), *ctx.actor.body, *hand.arm, Eigen::Isometry3d::Identity(),
                                           std::vector<Eigen::Isometry3d>{goal}, duration, priority::kMove, false);
   p->accept_within(accept_position, accept_orientation);
+  // A carried object may tilt a little where the arm cannot keep it upright.
+  p->allow_tilt(10.0 * detail::kDeg);
   return p;
 }
 
@@ -89,6 +91,32 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   }
   const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.005) : p_.max_drop;
   support_top_ = top;
+  // Where the arm alone cannot set the object down (the lift straightened
+  // the trunk that leant to reach it), the trunk leans forward again while
+  // the hand goes down, the least of 0-20 deg per spine joint that lets the
+  // arm reach the end of the descent.
+  const Body& body = *ctx.actor.body;
+  const BodyState& state = *ctx.actor.state;
+  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  Eigen::Isometry3d goal = wrist_pose(ctx, hand);
+  goal.translation().y() -= drop;
+  const ArmIk ik(body, *hand.arm);
+  IkOptions track;
+  track.max_attempts = 1;
+  for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0}) {
+    BodyState leaned = state;
+    for (DofId d : spine) leaned.q[d] += lean * detail::kDeg;
+    body.constrain(leaned.q);
+    forward_kinematics(body, leaned);
+    Eigen::VectorXd q = leaned.q;
+    if (!ik.solve(leaned, goal, q, track).converged()) continue;
+    if (lean > 0.0) {
+      std::vector<double> to;
+      for (DofId d : spine) to.push_back(leaned.q[d]);
+      run(ctx, MoveJointsProgram::to("lean to place", spine, to, p_.duration, priority::kPosture));
+    }
+    break;
+  }
   // The descent goes as far as the arm follows and ends on touching the support.
   lower_ = run(ctx, move_wrist(ctx, hand, "lower " + held.name, Eigen::Vector3d(0, -drop, 0), p_.duration, 0.0, 0.0));
 }

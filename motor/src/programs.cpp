@@ -59,6 +59,14 @@ void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> target
 
 // --------------------------------------------------------------------- Reach
 
+namespace {
+// How far a tracking tick may lag its path point, and step, when its IK
+// solve did not converge.
+constexpr double kLagPosition = 0.03;                            // m
+constexpr double kLagOrientation = 10.0 * 3.14159265358979 / 180;  // rad
+constexpr double kMaxStepPerTick = 5.0 * 3.14159265358979 / 180;  // rad (600 deg/s at 120 Hz)
+}  // namespace
+
 ReachProgram::ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
                            std::vector<Eigen::Isometry3d> waypoints, double duration, int priority, bool check_goal)
     : MotorProgram(std::move(name), arm.dofs, priority),
@@ -114,14 +122,40 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   // the arm never jumps between IK branches mid-move.
   IkOptions track;
   track.max_attempts = 1;
+  const Eigen::Isometry3d target = pose_at(progress_);
   q_ = ctx.state.q;
-  last_ = ik_.solve(ctx.state, pose_at(progress_), q_, track);
-  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
-  if (tau >= 1.0) {
-    const bool close_enough = last_.position_error <= accept_position_ && last_.orientation_error <= accept_orientation_;
-    if (last_.converged() || close_enough) finish();
-    else stop_with("the arm could not follow to the goal: " + last_.describe());
+  last_ = ik_.solve(ctx.state, target, q_, track);
+  if (!last_.converged() && tilt_allowance_ > 0.0) {
+    // Position first: the orientation weighs a tenth and may be off by the allowance.
+    IkOptions tilt = track;
+    tilt.orientation_weight = 0.1 * track.orientation_weight;
+    tilt.orientation_tolerance = tilt_allowance_;
+    Eigen::VectorXd q = ctx.state.q;
+    const IkResult r = ik_.solve(ctx.state, target, q, tilt);
+    if (r.converged()) {
+      q_ = q;
+      last_ = r;
+    }
   }
+  // A tick the IK did not quite converge on is followed when it is near the
+  // path and a small step from the posture (the next tick catches up); else
+  // the arm cannot follow from here. A solve that did not converge may end
+  // anywhere in joint space (the arm swung 24 deg in a tick setting a mug
+  // down), so the arm then stays where it is and the move ends there: done
+  // if that is within the accepted distance of the goal.
+  double step = 0.0;
+  for (DofId d : dofs_) step = std::max(step, std::abs(q_[d] - ctx.state.q[d]));
+  const bool near_miss = last_.position_error <= kLagPosition && last_.orientation_error <= kLagOrientation &&
+                         step <= kMaxStepPerTick;
+  if (!last_.converged() && !near_miss) {
+    for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = ctx.state.q[dofs_[k]];
+    const PoseError off = pose_error(ik_.tool_pose(ctx.state, ctx.state.q), path_.back());
+    if (off.position <= accept_position_ && off.orientation <= accept_orientation_) finish();
+    else stop_with("the arm could not follow " + std::string(tau >= 1.0 ? "to the goal: " : "the path: ") + last_.describe());
+    return;
+  }
+  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
+  if (tau >= 1.0) finish();
 }
 
 // ------------------------------------------------------------------ Approach

@@ -270,6 +270,44 @@ TEST_P(ExamplePlans, SucceedWithoutPenetrationOrLimitViolations) {
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
+// No arm or trunk joint jumps between ticks in any example. Tracking IK
+// that did not converge once swung a shoulder 24 deg in a tick while setting
+// the mug down, and a withdraw towards an unreachable goal swung a wrist
+// 29 deg; converged tracking reaches up to about 8 deg where a wrist joint
+// runs into its limit mid-reach (see docs/motion.md).
+class EveryExample : public ::testing::TestWithParam<const char*> {};
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+TEST_P(EveryExample, ArmsAndTrunkNeverJump) {
+  const Plan plan = load_plan(kExamples + "/" + GetParam());
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  std::vector<DofId> watched;
+  for (DofId d = 0; d < r.body.dof_count(); ++d) {
+    const std::string& n = r.body.dof_name(d);
+    for (const char* joint : {"shoulder", "elbow", "radiocarpal", "sternoclavicular", "vl1", "vt6"})
+      if (n.find(joint) != std::string::npos) watched.push_back(d);
+  }
+  ASSERT_EQ(watched.size(), 2u * 9u + 2u * 3u);  // both arms, two spine joints
+  double worst = 0.0;
+  std::string where;
+  const auto& frames = r.recording.frames;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    for (DofId d : watched) {
+      const double step = std::abs(frames[i].q[d] - frames[i - 1].q[d]);
+      if (step > worst) {
+        worst = step;
+        where = r.body.dof_name(d) + " at " + std::to_string(frames[i].time) + " s";
+      }
+    }
+  EXPECT_LT(worst, 8.5 * kDeg) << worst / kDeg << " deg in a tick, " << where;
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
+                         ::testing::Values("take_glass.xml", "move_glass.xml", "pinch_pen.xml", "take_ball.xml",
+                                           "take_bottle.xml", "take_hammer.xml", "take_mug.xml", "carry_box.xml",
+                                           "press_button.xml"));
+
 TEST(Examples, TheBallIsHeldInForceClosure) {
   const Plan plan = load_plan(kExamples + "/take_ball.xml");
   const RunResult r = run_plan(plan);

@@ -74,6 +74,10 @@ class ReachProgram : public MotorProgram {
     accept_position_ = position;
     accept_orientation_ = orientation;
   }
+  /// Let the tool turn up to `angle` (rad) off the path's orientation where
+  /// the arm cannot keep both: the hand stays on its path and a carried
+  /// object tilts a little, instead of the move ending. Default 0.
+  void allow_tilt(double angle) { tilt_allowance_ = angle; }
   /// Fraction of the path done, 0..1.
   double progress() const { return progress_; }
 
@@ -86,6 +90,7 @@ class ReachProgram : public MotorProgram {
   double duration_;
   bool check_goal_;
   double accept_position_ = 0.0, accept_orientation_ = 0.0;
+  double tilt_allowance_ = 0.0;
   double t0_ = 0.0;
   double progress_ = 0.0;
   IkResult last_;
