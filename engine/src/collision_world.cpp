@@ -1,23 +1,23 @@
 // Design note. Needs: classify 42 sensor spheres against a few objects every
 // tick, fast and deterministic, plus the held object against the rest.
-// Approach: one btCollisionWorld; sensors, objects and (while an object is
-// held) a convex proxy of the held object are collision objects whose filter
-// groups say who may touch whom:
-//   object (free)  group kObject      mask kSensor | kHeldProxy
-//   object (held)  group kHeldExact   mask kSensor            (fingers keep feeling it)
+// Approach: the scene's objects are Bullet collision objects; a held object
+// also gets a convex proxy (its hull), and Bullet's world pairs the proxies
+// with the other objects (broadphase, then GJK against their shapes):
+//   object (free)  group kObject      mask kHeldProxy
 //   held proxy     group kHeldProxy   mask kObject            (the glass against the table)
-//   sensor         group kSensor      mask kObject | kHeldExact
-// The broadphase keeps far-apart pairs out of the narrow phase. Each pass
-// clears the persistent manifolds first, so every point is this tick's, then
-// keeps the deepest point of each manifold with distance <= 0 (Bullet also
-// reports positive distances up to its breaking threshold, and a mesh gives
-// a point per overlapping triangle).
-// A sensor is a sphere: what it meets in an object depends only on where its
-// centre is in the object's frame. The pass remembers that, per pair, with
-// the result in the object's frame, and skips the narrow phase of a pair
-// whose centre has not moved (1 nm) since: the fingers that have stopped on
-// a part, and every sensor against the object the hand holds (the held
-// phase walked the glass's triangle tree 40 times a tick for the same answer).
+// Sensors are not in Bullet's broadphase. A sensor is a sphere, 42 of them
+// against a handful of objects: each pass tests every sensor's box against
+// every object's (a few hundred box tests, about a microsecond), where the
+// dynamic tree re-inserting the moving spheres had cost more than the
+// narrow phase. A pair whose boxes overlap gets Bullet's narrow phase: the
+// sphere against the mesh's triangle tree (sphere_mesh_contact.h), or
+// Bullet's sphere-primitive algorithm, keeping the deepest touching point.
+// What a sphere meets depends only on where its centre is in the object's
+// frame: each pair remembers that, with the answer in the object's frame,
+// and skips the narrow phase while the centre has not moved (1 nm): the
+// fingers that have stopped on a part, and every sensor against the object
+// the hand holds (walking the glass's triangle tree 40 times a tick for the
+// same answer).
 
 #include "prehend/engine/collision_world.h"
 
@@ -26,6 +26,7 @@
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 
 #include <algorithm>
+#include <cassert>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -118,6 +119,37 @@ std::shared_ptr<MeshShapes> mesh_shapes(const std::shared_ptr<const TriangleMesh
   return shapes;
 }
 
+// Collects the deepest point per object for one sensor (contactTest).
+struct DeepestPerObject : btCollisionWorld::ContactResultCallback {
+  const btCollisionObject* sensor;
+  SensorId sensor_id;
+  double tolerance;
+  std::vector<SensorContact>* out;
+  std::size_t first;  // this sensor's entries start here in *out
+
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                           const btCollisionObjectWrapper* w1, int, int) override {
+    if (cp.getDistance() > 0) return 0;
+    const bool sensor_is_a = w0->getCollisionObject() == sensor;
+    const btCollisionObject* object = sensor_is_a ? w1->getCollisionObject() : w0->getCollisionObject();
+    if (object->getUserIndex() != kRoleObject) return 0;
+    const double depth = -double(cp.getDistance());
+    const ContactState state = depth > tolerance ? ContactState::Collide : ContactState::Contact;
+    const Eigen::Vector3d into = sensor_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+    const Eigen::Vector3d point = sensor_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+    const ObjectId id = object->getUserIndex2();
+    for (std::size_t k = first; k < out->size(); ++k) {
+      SensorContact& c = (*out)[k];
+      if (c.object != id) continue;
+      if (depth > c.depth) c = {sensor_id, id, state, point, into.normalized(), depth};
+      return 0;
+    }
+    out->push_back({sensor_id, id, state, point, into.normalized(), depth});
+    return 0;
+  }
+};
+
+
 }  // namespace
 
 const char* to_string(ContactState state) {
@@ -148,6 +180,7 @@ struct CollisionWorld::Impl {
     btCollisionObject exact;
     btCollisionObject proxy;                        // in the world only while held
     std::string name;
+    btVector3 lo, hi;                               // exact's bounds, kBoundsMargin larger
   };
   struct Sensor {
     std::unique_ptr<btSphereShape> shape;
@@ -198,10 +231,6 @@ struct CollisionWorld::Impl {
       pairs.push_back(m);
     }
   };
-  struct Pending {
-    int sensor, object;
-    Eigen::Vector3d centre;
-  };
   /// A sensor against a mesh object, answered without Bullet's per-triangle
   /// algorithms (sphere_mesh_contact.h); false when the object is not a
   /// mesh. `found` tells whether they touch, and then `out` is the contact.
@@ -219,11 +248,9 @@ struct CollisionWorld::Impl {
     }
     return true;
   }
-  // Runs the narrow phase only for sensor-object pairs whose relative
-  // placement changed; the others' results come from the memo.
+  // Skips the pairs whose boxes have parted (see near()).
   struct Dispatcher : btCollisionDispatcher {
-    Impl* impl;
-    Dispatcher(btCollisionConfiguration* c, Impl* i) : btCollisionDispatcher(c), impl(i) { setNearCallback(&near); }
+    explicit Dispatcher(btCollisionConfiguration* c) : btCollisionDispatcher(c) { setNearCallback(&near); }
     static void near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info);
   };
 
@@ -238,11 +265,11 @@ struct CollisionWorld::Impl {
     return info;
   }
   btDefaultCollisionConfiguration configuration{pool_sizes()};
-  Dispatcher dispatcher{&configuration, this};
+  Dispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   // Bounds are refreshed here, for what moved, instead of Bullet's pass over
   // every active object, which also grows each box by its 2 cm contact
-  // breaking threshold: a sensor 2 cm from an object would meet it in the
+  // breaking threshold: a glass 2 cm above the table would meet it in the
   // narrow phase every tick, though only touching points (distance <= 0)
   // are kept.
   struct World : btCollisionWorld {
@@ -250,20 +277,68 @@ struct CollisionWorld::Impl {
     void updateAabbs() override {}
   };
   World world{&dispatcher, &broadphase, &configuration};
-  void refresh_bounds(btCollisionObject& object) {
-    btVector3 lo, hi;
+  static void bounds(const btCollisionObject& object, btVector3& lo, btVector3& hi) {
     object.getCollisionShape()->getAabb(object.getWorldTransform(), lo, hi);
     const btVector3 margin(kBoundsMargin, kBoundsMargin, kBoundsMargin);
-    broadphase.setAabb(object.getBroadphaseHandle(), lo - margin, hi + margin, &dispatcher);
+    lo -= margin;
+    hi += margin;
+  }
+  void refresh_bounds(btCollisionObject& object) {
+    btVector3 lo, hi;
+    bounds(object, lo, hi);
+    broadphase.setAabb(object.getBroadphaseHandle(), lo, hi, &dispatcher);
+  }
+  void refresh_bounds(Body& body) {
+    bounds(body.exact, body.lo, body.hi);
+    broadphase.setAabb(body.exact.getBroadphaseHandle(), body.lo, body.hi, &dispatcher);
+  }
+  /// Whether the box lo..hi overlaps any object's.
+  bool near_any(const btVector3& lo, const btVector3& hi) const {
+    for (const auto& b : objects)
+      if (TestAabbAgainstAabb2(lo, hi, b->lo, b->hi)) return true;
+    return false;
+  }
+  /// Sensor `id`, where its collision object is now, against every object
+  /// whose box overlaps its own; appends what touches to `out`.
+  void sensor_pass(SensorId id, std::vector<PairMemos>& memos, double tol, std::vector<SensorContact>& out) {
+    const Sensor& sensor = *sensors[id];
+    const btVector3& centre = sensor.object.getWorldTransform().getOrigin();
+    const btScalar r = sensor.shape->getRadius();
+    const btVector3 lo = centre - btVector3(r, r, r), hi = centre + btVector3(r, r, r);
+    for (std::size_t o = 0; o < objects.size(); ++o)
+      if (TestAabbAgainstAabb2(lo, hi, objects[o]->lo, objects[o]->hi)) sensor_against(id, static_cast<int>(o), memos[id], tol, out);
+  }
+  /// One sensor against one object: the memo's answer while the sensor's
+  /// centre has not moved in the object's frame, else the narrow phase.
+  void sensor_against(SensorId id, int object, PairMemos& memo, double tol, std::vector<SensorContact>& out) {
+    Body& body = *objects[object];
+    Sensor& sensor = *sensors[id];
+    const btTransform& pose = body.exact.getWorldTransform();
+    const Eigen::Vector3d centre = eig(pose.invXform(sensor.object.getWorldTransform().getOrigin()));
+    if (const PairMemo* m = memo.find(object, centre)) {
+      PairMemos::recall(*m, id, pose, tol, out);
+      return;
+    }
+    const std::size_t before = out.size();
+    bool touching = false;
+    SensorContact contact;
+    if (mesh_contact(id, body.exact, tol, touching, contact)) {
+      if (touching) out.push_back(contact);
+    } else {
+      DeepestPerObject callback;
+      callback.sensor = &sensor.object;
+      callback.sensor_id = id;
+      callback.tolerance = tol;
+      callback.out = &out;
+      callback.first = before;
+      world.contactPairTest(&sensor.object, &body.exact, callback);
+    }
+    memo.remember(object, centre, out.size() > before ? &out.back() : nullptr, pose);
   }
   std::vector<std::unique_ptr<Body>> objects;
   std::vector<std::unique_ptr<Sensor>> sensors;
   std::vector<PairMemos> memo;        // per sensor, for detect()
   std::vector<PairMemos> query_memo;  // per sensor, for query()
-  std::vector<btCollisionObject*> overlapping;    // query() scratch
-  std::vector<SensorContact> answered;      // this pass: pairs answered from the memo or without manifolds
-  std::vector<Pending> computed;            // this pass: pairs sent to the narrow phase
-  double tolerance = 0.0;                   // the world's, for the near callback
 };
 
 void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info) {
@@ -274,30 +349,10 @@ void CollisionWorld::Impl::Dispatcher::near(btBroadphasePair& pair, btCollisionD
   if (!TestAabbAgainstAabb2(pair.m_pProxy0->m_aabbMin, pair.m_pProxy0->m_aabbMax, pair.m_pProxy1->m_aabbMin,
                             pair.m_pProxy1->m_aabbMax))
     return;
-  Impl& impl = *static_cast<Dispatcher&>(d).impl;
-  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
-  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-  if (a->getUserIndex() == kRoleSensor) std::swap(a, b);
-  if (b->getUserIndex() == kRoleSensor && a->getUserIndex() == kRoleObject) {
-    const int sensor = b->getUserIndex2(), object = a->getUserIndex2();
-    const Eigen::Vector3d centre = eig(a->getWorldTransform().invXform(b->getWorldTransform().getOrigin()));
-    if (const PairMemo* m = impl.memo[sensor].find(object, centre)) {
-      PairMemos::recall(*m, sensor, a->getWorldTransform(), impl.tolerance, impl.answered);
-      return;
-    }
-    impl.computed.push_back({sensor, object, centre});
-    bool touching = false;
-    SensorContact contact;
-    if (impl.mesh_contact(sensor, *a, impl.tolerance, touching, contact)) {
-      if (touching) impl.answered.push_back(contact);
-      return;
-    }
-  }
   btCollisionDispatcher::defaultNearCallback(pair, d, info);
 }
 
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()), tolerance_(scene.tolerance) {
-  impl_->tolerance = tolerance_;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     auto body = std::make_unique<Impl::Body>();
@@ -320,8 +375,8 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     body->proxy.setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
     body->proxy.setUserIndex(kRoleProxy);
     body->proxy.setUserIndex2(static_cast<int>(i));
-    impl_->world.addCollisionObject(&body->exact, kObject, kSensor | kHeldProxy);
-    impl_->refresh_bounds(body->exact);
+    impl_->world.addCollisionObject(&body->exact, kObject, kHeldProxy);
+    impl_->refresh_bounds(*body);
     impl_->objects.push_back(std::move(body));
   }
   attachments_.resize(scene.objects.size());
@@ -333,7 +388,6 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
 }
 
 CollisionWorld::~CollisionWorld() {
-  for (auto& s : impl_->sensors) impl_->world.removeCollisionObject(&s->object);
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     impl_->world.removeCollisionObject(&impl_->objects[i]->exact);
     if (attachments_[i].active) impl_->world.removeCollisionObject(&impl_->objects[i]->proxy);
@@ -366,8 +420,6 @@ SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs)
     s->object.setActivationState(DISABLE_DEACTIVATION);
     s->object.setUserIndex(kRoleSensor);
     s->object.setUserIndex2(sensor_count());
-    impl_->world.addCollisionObject(&s->object, kSensor, kObject | kHeldExact);
-    impl_->refresh_bounds(s->object);
     impl_->sensors.push_back(std::move(s));
     impl_->memo.emplace_back();
     impl_->query_memo.emplace_back();
@@ -393,7 +445,6 @@ void CollisionWorld::update_human(int human, const BodyState& state) {
     btTransform t = btTransform::getIdentity();
     t.setOrigin(centre);
     object.setWorldTransform(t);
-    impl_->refresh_bounds(object);
   }
   for (std::size_t i = 0; i < attachments_.size(); ++i) {
     const Attachment& a = attachments_[i];
@@ -401,7 +452,7 @@ void CollisionWorld::update_human(int human, const BodyState& state) {
     const btTransform t = bt(state.world_from_joint[a.joint] * a.joint_from_object);
     impl_->objects[i]->exact.setWorldTransform(t);
     impl_->objects[i]->proxy.setWorldTransform(t);
-    impl_->refresh_bounds(impl_->objects[i]->exact);
+    impl_->refresh_bounds(*impl_->objects[i]);
     impl_->refresh_bounds(impl_->objects[i]->proxy);
   }
 }
@@ -411,15 +462,16 @@ void CollisionWorld::attach(ObjectId object, int human, JointId joint, const Bod
   Impl::Body& b = *impl_->objects[object];
   if (a.active) detach(object);
   a = {true, human, joint, state.world_from_joint[joint].inverse() * eig(b.exact.getWorldTransform())};
-  // Re-file the object: sensors still feel it, and its proxy meets the rest.
+  // Re-file the object: sensors still feel its exact shape (they test every
+  // object), and its proxy meets the rest in Bullet's world.
   impl_->world.removeCollisionObject(&b.exact);
   b.exact.setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
   b.exact.setActivationState(DISABLE_DEACTIVATION);
-  impl_->world.addCollisionObject(&b.exact, kHeldExact, kSensor);
+  impl_->world.addCollisionObject(&b.exact, kHeldExact, 0);
   b.proxy.setWorldTransform(b.exact.getWorldTransform());
   b.proxy.setActivationState(DISABLE_DEACTIVATION);
   impl_->world.addCollisionObject(&b.proxy, kHeldProxy, kObject);
-  impl_->refresh_bounds(b.exact);
+  impl_->refresh_bounds(b);
   impl_->refresh_bounds(b.proxy);
 }
 
@@ -431,8 +483,8 @@ void CollisionWorld::detach(ObjectId object) {
   impl_->world.removeCollisionObject(&b.exact);
   b.exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
   b.exact.setActivationState(ISLAND_SLEEPING);
-  impl_->world.addCollisionObject(&b.exact, kObject, kSensor | kHeldProxy);
-  impl_->refresh_bounds(b.exact);
+  impl_->world.addCollisionObject(&b.exact, kObject, kHeldProxy);
+  impl_->refresh_bounds(b);
   a = Attachment{};
 }
 
@@ -440,7 +492,7 @@ void CollisionWorld::set_object_pose(ObjectId object, const Eigen::Isometry3d& p
   if (attachments_.at(object).active) throw InputError("object '" + object_name(object) + "' is held; detach it first");
   Impl::Body& b = *impl_->objects[object];
   b.exact.setWorldTransform(bt(pose));
-  impl_->refresh_bounds(b.exact);
+  impl_->refresh_bounds(b);
 }
 
 bool CollisionWorld::is_attached(ObjectId object) const { return attachments_.at(object).active; }
@@ -451,13 +503,15 @@ void CollisionWorld::detect() {
   events_.clear();
   object_contacts_.clear();
 
+  // Held objects against the others: Bullet's pipeline, where only their
+  // proxies move (nothing to do while nothing is held).
+  const bool holding = std::any_of(attachments_.begin(), attachments_.end(), [](const Attachment& a) { return a.active; });
   btDispatcher& dispatcher = impl_->dispatcher;
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
-  impl_->answered.clear();
-  impl_->computed.clear();
-  impl_->world.performDiscreteCollisionDetection();
-
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+  if (holding) {
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
+    impl_->world.performDiscreteCollisionDetection();
+  }
+  for (int m = 0; holding && m < dispatcher.getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
     const auto* a = static_cast<const btCollisionObject*>(manifold->getBody0());
     const auto* b = static_cast<const btCollisionObject*>(manifold->getBody1());
@@ -476,35 +530,17 @@ void CollisionWorld::detect() {
     const double depth = -double(best);
     const ContactState state = depth > tolerance_ ? ContactState::Collide : ContactState::Contact;
     // normalWorldOnB points out of B towards A.
-    const bool sensor_is_a = a->getUserIndex() == kRoleSensor;
-    const bool sensor_is_b = b->getUserIndex() == kRoleSensor;
-    if (sensor_is_a || sensor_is_b) {
-      const btCollisionObject* sensor = sensor_is_a ? a : b;
-      const btCollisionObject* object = sensor_is_a ? b : a;
-      const Eigen::Vector3d into = sensor_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
-      const Eigen::Vector3d point = sensor_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
-      contacts_.push_back({sensor->getUserIndex2(), object->getUserIndex2(), state, point, into.normalized(), depth});
-    } else {
-      const bool held_is_a = a->getUserIndex() == kRoleProxy;
-      const btCollisionObject* held = held_is_a ? a : b;
-      const btCollisionObject* other = held_is_a ? b : a;
-      const Eigen::Vector3d into = held_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
-      const Eigen::Vector3d point = held_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
-      object_contacts_.push_back({held->getUserIndex2(), other->getUserIndex2(), state, point, into.normalized(), depth});
-    }
+    const bool held_is_a = a->getUserIndex() == kRoleProxy;
+    const btCollisionObject* held = held_is_a ? a : b;
+    const btCollisionObject* other = held_is_a ? b : a;
+    const Eigen::Vector3d into = held_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+    const Eigen::Vector3d point = held_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+    object_contacts_.push_back({held->getUserIndex2(), other->getUserIndex2(), state, point, into.normalized(), depth});
   }
-  // The memo's and the meshes' answers join the narrow phase's (a pair has one or the other).
-  contacts_.insert(contacts_.end(), impl_->answered.begin(), impl_->answered.end());
+  // Every sensor against the objects near it, in (sensor, object) order.
+  for (SensorId id = 0; id < sensor_count(); ++id) impl_->sensor_pass(id, impl_->memo, tolerance_, contacts_);
   auto by_pair = [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); };
-  std::sort(contacts_.begin(), contacts_.end(), by_pair);
-  // Remember what the narrow phase found (or did not) for the pairs it ran.
-  for (const Impl::Pending& p : impl_->computed) {
-    const SensorContact key{p.sensor, p.object, ContactState::NotCollide, {}, {}, 0.0};
-    const auto found = std::lower_bound(contacts_.begin(), contacts_.end(), key, by_pair);
-    const bool touching = found != contacts_.end() && found->sensor == p.sensor && found->object == p.object;
-    impl_->memo[p.sensor].remember(p.object, p.centre, touching ? &*found : nullptr,
-                                   impl_->objects[p.object]->exact.getWorldTransform());
-  }
+  assert(std::is_sorted(contacts_.begin(), contacts_.end(), by_pair));  // made in that order
 
   std::sort(object_contacts_.begin(), object_contacts_.end(),
             [](const auto& x, const auto& y) { return std::tie(x.held, x.other) < std::tie(y.held, y.other); });
@@ -535,61 +571,18 @@ void CollisionWorld::detect() {
   for (const SensorContact& c : contacts_) sensors_[c.sensor].state = std::max(sensors_[c.sensor].state, c.state);
 }
 
-namespace {
 
-// Collects the deepest point per object for one sensor (contactTest).
-struct DeepestPerObject : btCollisionWorld::ContactResultCallback {
-  const btCollisionObject* sensor;
-  SensorId sensor_id;
-  double tolerance;
-  std::vector<SensorContact>* out;
-  std::size_t first;  // this sensor's entries start here in *out
-
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
-                           const btCollisionObjectWrapper* w1, int, int) override {
-    if (cp.getDistance() > 0) return 0;
-    const bool sensor_is_a = w0->getCollisionObject() == sensor;
-    const btCollisionObject* object = sensor_is_a ? w1->getCollisionObject() : w0->getCollisionObject();
-    if (object->getUserIndex() != kRoleObject) return 0;
-    const double depth = -double(cp.getDistance());
-    const ContactState state = depth > tolerance ? ContactState::Collide : ContactState::Contact;
-    const Eigen::Vector3d into = sensor_is_a ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
-    const Eigen::Vector3d point = sensor_is_a ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
-    const ObjectId id = object->getUserIndex2();
-    for (std::size_t k = first; k < out->size(); ++k) {
-      SensorContact& c = (*out)[k];
-      if (c.object != id) continue;
-      if (depth > c.depth) c = {sensor_id, id, state, point, into.normalized(), depth};
-      return 0;
-    }
-    out->push_back({sensor_id, id, state, point, into.normalized(), depth});
-    return 0;
-  }
-};
-
-}  // namespace
-
-// The objects whose bounds overlap a sensor's, that a sensor may touch.
-struct SensorOverlaps : btBroadphaseAabbCallback {
-  std::vector<btCollisionObject*>* out;
-  bool process(const btBroadphaseProxy* proxy) override {
-    if ((proxy->m_collisionFilterGroup & (kObject | kHeldExact)) && (proxy->m_collisionFilterMask & kSensor))
-      out->push_back(static_cast<btCollisionObject*>(proxy->m_clientObject));
-    return true;
-  }
-};
 
 void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state, std::vector<SensorContact>& out) const {
-  // As contactTest() does (broadphase bounds, then each pair's narrow
-  // phase), but a pair whose sphere centre in the object's frame is where it
-  // was at this pair's last query gives that query's answer: a finger's
+  // As detect() does, for the sensors placed where `state` puts them; each
+  // pair's answer is remembered separately from detect()'s: a finger's
   // look-ahead moves only its distal segments, a hand's thumb placements
   // leave the other fingers where they were.
   out.clear();
   if (ids.empty()) return;
-  // One broadphase test for the box around all the spheres first: a hand in
-  // the air (most of a reach's path samples) meets nothing, and that costs
-  // one test instead of one per sensor.
+  // One box test for all the spheres first: a hand in the air (most of a
+  // reach's path samples) meets nothing, and that costs one test instead
+  // of one per sensor.
   btVector3 all_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), all_hi = -all_lo;
   for (SensorId id : ids) {
     const SensorDef& d = sensors_.at(id).def;
@@ -598,50 +591,15 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
     all_lo.setMin(centre - btVector3(r, r, r));
     all_hi.setMax(centre + btVector3(r, r, r));
   }
-  impl_->overlapping.clear();
-  SensorOverlaps near_any;
-  near_any.out = &impl_->overlapping;
-  impl_->broadphase.aabbTest(all_lo, all_hi, near_any);
-  if (impl_->overlapping.empty()) return;
+  if (!impl_->near_any(all_lo, all_hi)) return;
   for (SensorId id : ids) {
-    btCollisionObject& object = impl_->sensors.at(id)->object;
+    btCollisionObject& object = impl_->sensors[id]->object;
     const SensorDef& d = sensors_[id].def;
     const btTransform saved = object.getWorldTransform();
     btTransform t = btTransform::getIdentity();
     t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
     object.setWorldTransform(t);
-    btVector3 lo, hi;
-    object.getCollisionShape()->getAabb(t, lo, hi);
-    impl_->overlapping.clear();
-    SensorOverlaps overlaps;
-    overlaps.out = &impl_->overlapping;
-    impl_->broadphase.aabbTest(lo, hi, overlaps);
-    Impl::PairMemos& memo = impl_->query_memo[id];
-    for (btCollisionObject* other : impl_->overlapping) {
-      const int oid = other->getUserIndex2();
-      const Eigen::Vector3d centre = eig(other->getWorldTransform().invXform(t.getOrigin()));
-      if (const Impl::PairMemo* m = memo.find(oid, centre)) {
-        Impl::PairMemos::recall(*m, id, other->getWorldTransform(), tolerance_, out);
-        continue;
-      }
-      bool touching = false;
-      SensorContact contact;
-      if (impl_->mesh_contact(id, *other, tolerance_, touching, contact)) {
-        if (touching) out.push_back(contact);
-        memo.remember(oid, centre, touching ? &out.back() : nullptr, other->getWorldTransform());
-        continue;
-      }
-      DeepestPerObject callback;
-      callback.m_collisionFilterGroup = kSensor;
-      callback.m_collisionFilterMask = kObject | kHeldExact;
-      callback.sensor = &object;
-      callback.sensor_id = id;
-      callback.tolerance = tolerance_;
-      callback.out = &out;
-      callback.first = out.size();
-      impl_->world.contactPairTest(&object, other, callback);
-      memo.remember(oid, centre, out.size() > callback.first ? &out.back() : nullptr, other->getWorldTransform());
-    }
+    impl_->sensor_pass(id, impl_->query_memo, tolerance_, out);
     object.setWorldTransform(saved);
   }
   std::sort(out.begin(), out.end(),

@@ -13,7 +13,8 @@ set_tests_properties(bench.ik_smoke PROPERTIES PASS_REGULAR_EXPRESSION "prehend/
 
 # One collision pass, two hands against the kitchen scene.
 add_executable(collision_bench collision_bench.cpp)
-target_link_libraries(collision_bench PRIVATE prehend::plans benchmark::benchmark)
+pkg_check_modules(BULLETCOLL REQUIRED IMPORTED_TARGET bullet-float64)
+target_link_libraries(collision_bench PRIVATE prehend::plans benchmark::benchmark PkgConfig::BULLETCOLL)
 target_compile_definitions(collision_bench PRIVATE PREHEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.collision_smoke COMMAND collision_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.collision_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_CollisionPass_TwoHands")

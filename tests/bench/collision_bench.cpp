@@ -7,12 +7,15 @@
 // answer while the sphere has not moved relative to the object (stopped
 // fingers, the hanging hand): the "Moving" case shifts the whole body by a
 // micrometre every pass, so every pair's narrow phase runs, as when nothing
-// is at rest. The peer in the same run is the per-sensor approach of
-// query(): a broadphase bounds test and each overlapping pair's narrow phase
-// per sensor, as btCollisionWorld::contactTest does (the toolchain probe
-// measured contactTest at about 77 us for 40 spheres), on the moving poses.
+// is at rest. query() is the same pass for poses other than the world's.
+// The peer in the same run is Bullet's own pipeline doing the same job as
+// documented: the 42 spheres as collision objects in a btDbvtBroadphase
+// with the scene's shapes, btCollisionWorld::performDiscreteCollisionDetection
+// and the deepest touching point of each manifold (what Prehend did up to
+// session 4).
 
 #include <benchmark/benchmark.h>
+#include <btBulletCollisionCommon.h>
 
 #include <algorithm>
 #include <chrono>
@@ -134,7 +137,7 @@ void collision_pass(benchmark::State& st, const std::vector<BodyState>& poses) {
 void BM_CollisionPass_TwoHands(benchmark::State& st) { collision_pass(st, kitchen().poses); }
 void BM_CollisionPass_TwoHands_Moving(benchmark::State& st) { collision_pass(st, kitchen().moving); }
 
-void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
+void BM_CollisionPass_QueryPerPose(benchmark::State& st) {
   Kitchen& k = kitchen();
   std::vector<SensorContact> out;
   out.reserve(1024);
@@ -152,9 +155,105 @@ void BM_CollisionPass_ContactTestPerSensor(benchmark::State& st) {
   report_percentiles(st, us);
 }
 
+// Bullet's pipeline on the same scene and poses: spheres in the dynamic
+// tree, Bullet's bounds update and pair dispatch, one manifold per pair.
+struct BulletPipeline {
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> objects, spheres;
+
+  explicit BulletPipeline(const Kitchen& k) {
+    for (const SceneObject& o : k.scene.objects) {
+      std::unique_ptr<btCollisionShape> shape;
+      if (const auto* p = std::get_if<Primitive>(&o.shape)) {
+        const btScalar r = btScalar(p->radius), h = btScalar(p->half_height);
+        switch (p->kind) {
+          case PrimitiveKind::Box:
+            shape = std::make_unique<btBoxShape>(btVector3(btScalar(p->half_extents.x()), btScalar(p->half_extents.y()),
+                                                           btScalar(p->half_extents.z())));
+            break;
+          case PrimitiveKind::Cylinder: shape = std::make_unique<btCylinderShape>(btVector3(r, h, r)); break;
+          case PrimitiveKind::Sphere: shape = std::make_unique<btSphereShape>(r); break;
+          case PrimitiveKind::Capsule: shape = std::make_unique<btCapsuleShape>(r, 2 * h); break;
+        }
+      } else {
+        const TriangleMesh& m = *std::get<std::shared_ptr<const TriangleMesh>>(o.shape);
+        auto tm = std::make_unique<btTriangleMesh>(true, false);
+        auto v = [&](int i) { return btVector3(m.vertices[i].x(), m.vertices[i].y(), m.vertices[i].z()); };
+        for (const auto& t : m.triangles) tm->addTriangle(v(t[0]), v(t[1]), v(t[2]));
+        shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), true);
+        meshes.push_back(std::move(tm));
+      }
+      auto object = std::make_unique<btCollisionObject>();
+      object->setCollisionShape(shape.get());
+      object->setWorldTransform(transform(o.world_from_object));
+      object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+      world.addCollisionObject(object.get(), 1, 2);
+      shapes.push_back(std::move(shape));
+      objects.push_back(std::move(object));
+    }
+    for (int i = 0; i < k.world.sensor_count(); ++i) {
+      auto shape = std::make_unique<btSphereShape>(btScalar(k.world.sensor(i).radius));
+      auto sphere = std::make_unique<btCollisionObject>();
+      sphere->setCollisionShape(shape.get());
+      sphere->setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
+      sphere->setActivationState(DISABLE_DEACTIVATION);
+      world.addCollisionObject(sphere.get(), 2, 1);
+      shapes.push_back(std::move(shape));
+      spheres.push_back(std::move(sphere));
+    }
+  }
+  static btTransform transform(const Eigen::Isometry3d& t) {
+    const Eigen::Matrix3d& r = t.linear();
+    return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+                       btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+  }
+  /// One pass; returns the number of touching sphere-object pairs.
+  int pass(const Kitchen& k, const BodyState& pose) {
+    for (int i = 0; i < k.world.sensor_count(); ++i) {
+      const SensorDef& d = k.world.sensor(i);
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.translation() = pose.world_from_joint[d.joint] * d.joint_point;
+      spheres[i]->setWorldTransform(transform(t));
+    }
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
+    world.performDiscreteCollisionDetection();
+    int touching = 0;
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      btScalar deepest = 1;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) deepest = std::min(deepest, manifold->getContactPoint(p).getDistance());
+      touching += deepest <= 0;
+    }
+    return touching;
+  }
+};
+
+void BM_CollisionPass_BulletPipeline_Moving(benchmark::State& st) {
+  Kitchen& k = kitchen();
+  BulletPipeline bullet(k);
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  std::size_t tick = 0, contacts = 0;
+  for (auto _ : st) {
+    const BodyState& pose = k.moving[tick++ % k.moving.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    contacts += bullet.pass(k, pose);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  st.counters["contacts_per_pass"] = double(contacts) / double(tick);
+  report_percentiles(st, us);
+}
+
 BENCHMARK(BM_CollisionPass_TwoHands)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CollisionPass_TwoHands_Moving)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CollisionPass_ContactTestPerSensor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionPass_QueryPerPose)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionPass_BulletPipeline_Moving)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
