@@ -167,6 +167,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // restarts (the comfortable posture and a fixed one).
   IkOptions first_try = start;
   first_try.max_attempts = 1;
+  first_try.stall_iterations = 3;
   std::vector<char> ik_failed;
   IkOptions track;
   track.max_attempts = 1;
