@@ -1,8 +1,8 @@
 // Design note. Needs: classify 42 sensor spheres against a few objects every
 // tick, fast and deterministic, plus the held object against the rest.
-// Approach: the scene's objects are Bullet collision objects; a held object
-// also gets a convex proxy (its hull), and Bullet's world pairs the proxies
-// with the other objects (broadphase, then GJK against their shapes):
+// Approach: the scene's objects are Bullet collision objects. A held object
+// leaves Bullet's world and a convex proxy of it (its hull) takes its place,
+// which Bullet's world pairs with the free objects (broadphase, then GJK):
 //   object (free)  group kObject      mask kHeldProxy
 //   held proxy     group kHeldProxy   mask kObject            (the glass against the table)
 // Sensors are not in Bullet's broadphase. A sensor is a sphere, 42 of them
@@ -37,7 +37,7 @@
 namespace prehend {
 namespace {
 
-enum Group : int { kObject = 1, kSensor = 2, kHeldProxy = 4, kHeldExact = 8 };
+enum Group : int { kObject = 1, kHeldProxy = 2 };
 enum Role : int { kRoleObject = 1, kRoleSensor = 2, kRoleProxy = 3 };
 constexpr btScalar kShapeMargin = btScalar(0.0005);
 constexpr btScalar kBoundsMargin = btScalar(0.001);  // broadphase boxes: the shape's, this much larger
@@ -290,7 +290,8 @@ struct CollisionWorld::Impl {
   }
   void refresh_bounds(Body& body) {
     bounds(body.exact, body.lo, body.hi);
-    broadphase.setAabb(body.exact.getBroadphaseHandle(), body.lo, body.hi, &dispatcher);
+    // A held object's exact shape is out of Bullet's world (its proxy is in).
+    if (body.exact.getBroadphaseHandle()) broadphase.setAabb(body.exact.getBroadphaseHandle(), body.lo, body.hi, &dispatcher);
   }
   /// Whether the box lo..hi overlaps any object's.
   bool near_any(const btVector3& lo, const btVector3& hi) const {
@@ -388,10 +389,8 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
 }
 
 CollisionWorld::~CollisionWorld() {
-  for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
-    impl_->world.removeCollisionObject(&impl_->objects[i]->exact);
-    if (attachments_[i].active) impl_->world.removeCollisionObject(&impl_->objects[i]->proxy);
-  }
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i)
+    impl_->world.removeCollisionObject(attachments_[i].active ? &impl_->objects[i]->proxy : &impl_->objects[i]->exact);
 }
 
 int CollisionWorld::object_count() const { return static_cast<int>(impl_->objects.size()); }
@@ -463,11 +462,9 @@ void CollisionWorld::attach(ObjectId object, int human, JointId joint, const Bod
   if (a.active) detach(object);
   a = {true, human, joint, state.world_from_joint[joint].inverse() * eig(b.exact.getWorldTransform())};
   // Re-file the object: sensors still feel its exact shape (they test every
-  // object), and its proxy meets the rest in Bullet's world.
+  // object, in Bullet's world or not), and its proxy meets the rest there.
   impl_->world.removeCollisionObject(&b.exact);
   b.exact.setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
-  b.exact.setActivationState(DISABLE_DEACTIVATION);
-  impl_->world.addCollisionObject(&b.exact, kHeldExact, 0);
   b.proxy.setWorldTransform(b.exact.getWorldTransform());
   b.proxy.setActivationState(DISABLE_DEACTIVATION);
   impl_->world.addCollisionObject(&b.proxy, kHeldProxy, kObject);
@@ -480,7 +477,6 @@ void CollisionWorld::detach(ObjectId object) {
   if (!a.active) return;
   Impl::Body& b = *impl_->objects[object];
   impl_->world.removeCollisionObject(&b.proxy);
-  impl_->world.removeCollisionObject(&b.exact);
   b.exact.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE);
   b.exact.setActivationState(ISLAND_SLEEPING);
   impl_->world.addCollisionObject(&b.exact, kObject, kHeldProxy);
