@@ -13,6 +13,7 @@
 
 #include "prehend/analysis/glove_mapping.h"
 #include "prehend/analysis/synthesis.h"
+#include "prehend/behaviors/dichotomy.h"
 #include "prehend/behaviors/grasp_choice.h"
 #include "prehend/behaviors/grasp_types.h"
 #include "prehend/engine/anthropometry.h"
@@ -268,12 +269,15 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   for (int f = 1; f <= 5; ++f) {
     if (replay.depth(f) <= t) continue;
     const std::array<double, 4> measured = measured_angles(f);
-    // Open in 1 deg steps to the first that is out, then bisect between it
-    // and the step before.
+    auto out = [&](double delta) {
+      flex(f, measured, -delta);
+      return replay.depth(f) <= t;
+    };
+    // Open in 1 deg steps to the first that is out, then halve the step
+    // before it to 0.001 deg.
     double free = -1.0, inside = 0.0;
     for (double delta = kStep; delta <= kMaxOpening + 1e-12; delta += kStep) {
-      flex(f, measured, -delta);
-      if (replay.depth(f) <= t) {
+      if (out(delta)) {
         free = delta;
         break;
       }
@@ -283,11 +287,7 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
       flex(f, measured, 0.0);
       continue;
     }
-    for (int it = 0; it < 10; ++it) {
-      const double mid = 0.5 * (free + inside);
-      flex(f, measured, -mid);
-      (replay.depth(f) > t ? inside : free) = mid;
-    }
+    free = *nearest_clear_offset(out, inside, free, kStep / 1024);
     flex(f, measured, -free);
     a.backed_off_fingers.push_back(f);
   }
@@ -300,17 +300,16 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   for (int f = 1; f <= 5; ++f) {
     if (replay.touches(f)) continue;
     const std::array<double, 4> measured = measured_angles(f);
-    flex(f, measured, kMaxClosing);
-    if (!replay.touches(f)) {
+    auto touches = [&](double delta) {
+      flex(f, measured, delta);
+      return replay.touches(f);
+    };
+    const std::optional<double> closing = nearest_clear_offset(touches, 0.0, kMaxClosing, kMaxClosing / 16384);
+    if (!closing) {
       flex(f, measured, 0.0);
       continue;
     }
-    double apart = 0.0, touching = kMaxClosing;
-    for (int it = 0; it < 14; ++it) {
-      const double mid = 0.5 * (apart + touching);
-      flex(f, measured, mid);
-      (replay.touches(f) ? touching : apart) = mid;
-    }
+    const double touching = *closing;
     flex(f, measured, touching);
     if (replay.depth(f) > t) flex(f, measured, 0.0);  // it would only touch by going into the object
     else a.closed_fingers.push_back(f);

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "prehend/analysis/glove_mapping.h"
+#include "prehend/behaviors/dichotomy.h"
 #include "prehend/behaviors/grasp_types.h"
 #include "prehend/engine/collision_world.h"
 #include "prehend/engine/hand_sensors.h"
@@ -319,10 +320,12 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
         apart = s;
       }
       if (touching < 0) continue;  // closed on nothing: the finger ends its path
-      for (int it = 0; it < 10 && touching > 0; ++it) {
-        const double mid = 0.5 * (apart + touching);
-        set(mid);
-        (touches(f) ? touching : apart) = mid;
+      if (touching > 0) {
+        auto touches_at = [&](double s) {
+          set(s);
+          return touches(f);
+        };
+        touching = *nearest_clear_offset(touches_at, apart, touching, 0.02 / 1024);
       }
       set(touching);
       at[f] = touching;
