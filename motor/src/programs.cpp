@@ -62,7 +62,7 @@ void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> target
 namespace {
 // How far a tracking tick may lag its path point, and step, when its IK
 // solve did not converge.
-constexpr double kLagPosition = 0.03;                            // m
+constexpr double kLagPosition = 0.06;                            // m
 constexpr double kLagOrientation = 10.0 * 3.14159265358979 / 180;  // rad
 constexpr double kMaxStepPerTick = 5.0 * 3.14159265358979 / 180;  // rad (600 deg/s at 120 Hz)
 }  // namespace
