@@ -58,7 +58,12 @@ class ReachProgram : public MotorProgram {
  public:
   /// Moves the tool frame (`tip_from_tool` on the last joint of `arm`) from
   /// where it is through `waypoints` (world poses; the last is the goal) in
-  /// `duration`. Stops with "cannot reach" when IK cannot follow.
+  /// `duration`, one IK solve a tick from the last posture. A tick whose
+  /// solve did not converge is followed if it stays within 6 cm and 10 deg
+  /// of the path and moves no DOF more than 5 deg; otherwise the arm stays
+  /// where it is and the program ends: done if that is within the accepted
+  /// distance of the goal, else stopped with "the arm could not follow"
+  /// (docs/motion.md).
   /// `check_goal`: refuse at start when the goal is out of reach from the
   /// current posture (off when the body itself moves during the reach).
   ReachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
