@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -25,8 +26,18 @@ ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::f
   if (hand.held) ctx.world.detach(*hand.held);
   hand.held.reset();
   const GraspType& type = find_grasp_type(hand.grasp_type.empty() ? "medium-wrap" : hand.grasp_type);
-  return run(MoveJointsProgram::to("open hand", detail::finger_dofs(hand),
-                                   hand_postures(*ctx.actor.body, hand.side, type, hand.thumb_variant).preshape, duration));
+  auto open = MoveJointsProgram::to("open hand", detail::finger_dofs(hand),
+                                    hand_postures(*ctx.actor.body, hand.side, type, hand.thumb_variant).preshape, duration);
+  // Each finger opens only where its segments stay out of what it let go
+  // (and of anything else); a finger in the way waits until the hand has
+  // moved off.
+  for (int f = 1; f <= 5; ++f) {
+    const std::array<SensorId, 4> sensors = detail::finger_sensors(hand, f);
+    std::vector<std::size_t> dofs(hand.fingers[f - 1]->dofs.size());
+    for (std::size_t k = 0; k < dofs.size(); ++k) dofs[k] = detail::finger_first_dof(hand, f) + k;
+    open->guard(hand.fingers[f - 1]->joints.front(), std::vector<SensorId>(sensors.begin(), sensors.end()), dofs);
+  }
+  return run(std::move(open));
 }
 
 // The wrist moved by `offset` (world) along a straight line, keeping its

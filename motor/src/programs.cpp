@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "prehend/engine/error.h"
+
 namespace prehend {
 
 double min_jerk(double tau) {
@@ -27,6 +29,12 @@ std::unique_ptr<MoveJointsProgram> MoveJointsProgram::to(std::string name, std::
   return p;
 }
 
+void MoveJointsProgram::guard(JointId base, std::vector<SensorId> sensors, std::vector<std::size_t> dof_indices) {
+  for (std::size_t k : dof_indices)
+    if (k >= dofs_.size()) throw InputError("move '" + name() + "': guarded DOF index " + std::to_string(k) + " out of range");
+  guards_.push_back({base, std::move(sensors), std::move(dof_indices), 0.0});
+}
+
 void MoveJointsProgram::start(const MotorContext& ctx) {
   t0_ = ctx.time;
   from_.resize(dofs_.size());
@@ -38,23 +46,60 @@ void MoveJointsProgram::start(const MotorContext& ctx) {
     for (std::size_t k = 0; k < dofs_.size(); ++k) largest = std::max(largest, std::abs(keys_[0].values[k] - from_[k]));
     keys_[0].time = std::max(0.05, 1.875 * largest / max_speed_);
   }
+  guarded_.assign(dofs_.size(), false);
+  for (const Guard& g : guards_)
+    for (std::size_t k : g.dofs) guarded_[k] = true;
+  if (!guards_.empty()) scratch_ = std::make_unique<BodyState>(ctx.state);
+}
+
+double MoveJointsProgram::value_at(double t, std::size_t k) const {
+  double prev = from_[k], t_prev = 0.0;
+  for (const Keyframe& key : keys_) {
+    if (t < key.time) return prev + min_jerk((t - t_prev) / std::max(key.time - t_prev, 1e-9)) * (key.values[k] - prev);
+    prev = key.values[k];
+    t_prev = key.time;
+  }
+  return keys_.back().values[k];
+}
+
+// Poses the guarded chain at `targets` (its parent as this tick) and asks
+// whether a sensor of it would be deeper than the tolerance, and deeper than
+// the chain is now (a step that takes it out of what it is in is no worse).
+bool MoveJointsProgram::too_deep(const MotorContext& ctx, const Guard& g, std::span<const double> targets) {
+  double now = 0.0;
+  for (const SensorContact& c : ctx.world.contacts())
+    if (std::find(g.sensors.begin(), g.sensors.end(), c.sensor) != g.sensors.end()) now = std::max(now, c.depth);
+  BodyState& s = *scratch_;
+  s.q = ctx.state.q;
+  for (std::size_t k : g.dofs) s.q[dofs_[k]] = targets[k];
+  ctx.body.constrain(s.q);
+  s.world_from_body = ctx.state.world_from_body;
+  const JointId parent = ctx.body.parent(g.base);
+  if (parent != kNoParent) s.world_from_joint[parent] = ctx.state.world_from_joint[parent];
+  update_subtree(ctx.body, g.base, s);
+  ctx.world.query(g.sensors, s, query_);
+  for (const SensorContact& c : query_)
+    if (c.state == ContactState::Collide && c.depth > now + 1e-6) return true;
+  return false;
 }
 
 void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> targets) {
   const double t = ctx.time + ctx.dt - t0_;
-  const std::vector<double>* prev = &from_;
-  double t_prev = 0.0;
-  for (const Keyframe& key : keys_) {
-    if (t < key.time) {
-      const double s = min_jerk((t - t_prev) / std::max(key.time - t_prev, 1e-9));
-      for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = (*prev)[k] + s * (key.values[k] - (*prev)[k]);
-      return;
+  const double end = keys_.back().time;
+  for (std::size_t k = 0; k < dofs_.size(); ++k)
+    if (!guarded_[k]) targets[k] = value_at(t, k);
+  bool arrived = t >= end;
+  for (Guard& g : guards_) {
+    const double tg = t - g.waited;
+    for (std::size_t k : g.dofs) targets[k] = value_at(tg, k);
+    if (tg < end + ctx.dt && too_deep(ctx, g, targets)) {
+      // Wait where it is: the chain's move is that much later.
+      for (std::size_t k : g.dofs) targets[k] = ctx.state.q[dofs_[k]];
+      g.waited += ctx.dt;
     }
-    prev = &key.values;
-    t_prev = key.time;
+    arrived = arrived && t - g.waited >= end;
   }
-  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = keys_.back().values[k];
-  finish();
+  if (arrived || t >= 2.0 * end) finish();
 }
 
 // --------------------------------------------------------------------- Reach

@@ -44,14 +44,36 @@ class MoveJointsProgram : public MotorProgram {
   static std::unique_ptr<MoveJointsProgram> to(std::string name, std::vector<DofId> dofs, std::vector<double> values,
                                                double duration, int priority = priority::kMove,
                                                double max_speed = 2.0);
+  /// Guards a chain (the subtree at `base`, its DOFs being those of this
+  /// program at `dof_indices`): while its next step would put one of
+  /// `sensors` deeper than the tolerance into anything (and deeper than the
+  /// chain is now), the chain waits where it is and its part of the move
+  /// resumes from there when the way is free (a hand opening next to what it
+  /// let go, a finger swinging into it). The program ends when every chain has arrived, or when the move
+  /// has taken twice its time: the waiting chains then stay where they are.
+  void guard(JointId base, std::vector<SensorId> sensors, std::vector<std::size_t> dof_indices);
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
 
  private:
+  struct Guard {
+    JointId base;
+    std::vector<SensorId> sensors;
+    std::vector<std::size_t> dofs;  // indices into dofs_
+    double waited = 0.0;            // s this chain's move has waited
+  };
+  /// The keyframed values of DOF k at time t after the start.
+  double value_at(double t, std::size_t k) const;
+  bool too_deep(const MotorContext& ctx, const Guard& g, std::span<const double> targets);
+
   std::vector<Keyframe> keys_;
   std::vector<double> from_;
   double max_speed_ = 0.0;
   double t0_ = 0.0;
+  std::vector<Guard> guards_;
+  std::vector<bool> guarded_;  // per DOF of this program
+  std::unique_ptr<BodyState> scratch_;
+  std::vector<SensorContact> query_;
 };
 
 class ReachProgram : public MotorProgram {
