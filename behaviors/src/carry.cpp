@@ -169,7 +169,9 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
     open_ = let_go(ctx, hand, 0.5, [&](auto program) { return run(ctx, std::move(program)); });
     // Rise a little while opening, so that fingers wrapped low round the
     // object do not open into the support.
-    run(ctx, move_wrist(ctx, hand, "rise", Eigen::Vector3d(0, 0.02, 0), 0.5, 0.02, 10.0 * detail::kDeg));
+    auto rise = move_wrist(ctx, hand, "rise", Eigen::Vector3d(0, 0.02, 0), 0.5, 0.02, 10.0 * detail::kDeg);
+    rise->guard(ctx.actor.sensors(hand));  // not through what the opening fingers still curl round
+    run(ctx, std::move(rise));
     return;
   }
   if (lower->status() != ProgramStatus::Running)

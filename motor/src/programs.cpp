@@ -125,6 +125,7 @@ void ReachProgram::start(const MotorContext& ctx) {
   t0_ = ctx.time;
   q_ = ctx.state.q;
   path_.insert(path_.begin(), ik_.tool_pose(ctx.state, q_));
+  if (!guard_sensors_.empty()) scratch_ = std::make_unique<BodyState>(ctx.state);
   // Arc length over the path: the hand point's distance, so that its speed
   // is the minimum-jerk bell; rotations weigh in only a little (1 cm per rad)
   // so that a turn on the spot still takes time.
@@ -162,6 +163,7 @@ Eigen::Isometry3d ReachProgram::pose_at(double s) const {
 
 void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   const double tau = (ctx.time + ctx.dt - t0_) / duration_;
+  const double before = progress_;
   progress_ = min_jerk(tau);
   // Track the path from the current posture: one attempt, no restarts, so
   // the arm never jumps between IK branches mid-move.
@@ -199,8 +201,35 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
     else stop_with("the arm could not follow " + std::string(tau >= 1.0 ? "to the goal: " : "the path: ") + last_.describe());
     return;
   }
+  if (!guard_sensors_.empty() && deepens(ctx)) {
+    // Wait where it is; the path resumes from here.
+    for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = ctx.state.q[dofs_[k]];
+    t0_ += ctx.dt;
+    progress_ = before;
+    waited_ += ctx.dt;
+    if (waited_ >= duration_) finish();
+    return;
+  }
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = q_[dofs_[k]];
   if (tau >= 1.0) finish();
+}
+
+bool ReachProgram::deepens(const MotorContext& ctx) {
+  double now = 0.0;
+  for (const SensorContact& c : ctx.world.contacts())
+    if (std::find(guard_sensors_.begin(), guard_sensors_.end(), c.sensor) != guard_sensors_.end()) now = std::max(now, c.depth);
+  BodyState& s = *scratch_;
+  s.q = ctx.state.q;
+  for (DofId d : dofs_) s.q[d] = q_[d];
+  s.world_from_body = ctx.state.world_from_body;
+  const JointId base = arm_.joints.front();
+  const JointId parent = ctx.body.parent(base);
+  if (parent != kNoParent) s.world_from_joint[parent] = ctx.state.world_from_joint[parent];
+  update_subtree(ctx.body, base, s);
+  ctx.world.query(guard_sensors_, s, query_);
+  for (const SensorContact& c : query_)
+    if (c.state == ContactState::Collide && c.depth > now + 1e-6) return true;
+  return false;
 }
 
 // ------------------------------------------------------------------ Approach

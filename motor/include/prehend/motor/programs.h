@@ -105,11 +105,17 @@ class ReachProgram : public MotorProgram {
   /// the arm cannot keep both: the hand stays on its path and a carried
   /// object tilts a little, instead of the move ending. Default 0.
   void allow_tilt(double angle) { tilt_allowance_ = angle; }
+  /// While the next tick would put one of `sensors` (on the arm's subtree)
+  /// deeper than the tolerance into anything, and deeper than now, the move
+  /// waits where it is (a hand rising off what it let go while its fingers
+  /// still curl round it). It ends where it is after waiting its duration.
+  void guard(std::vector<SensorId> sensors) { guard_sensors_ = std::move(sensors); }
   /// Fraction of the path done, 0..1.
   double progress() const { return progress_; }
 
  private:
   Eigen::Isometry3d pose_at(double s) const;
+  bool deepens(const MotorContext& ctx);
   const Chain& arm_;
   ArmIk ik_;
   std::vector<Eigen::Isometry3d> path_;  // start pose first
@@ -118,6 +124,10 @@ class ReachProgram : public MotorProgram {
   bool check_goal_;
   double accept_position_ = 0.0, accept_orientation_ = 0.0;
   double tilt_allowance_ = 0.0;
+  std::vector<SensorId> guard_sensors_;
+  double waited_ = 0.0;
+  std::unique_ptr<BodyState> scratch_;
+  std::vector<SensorContact> query_;
   double t0_ = 0.0;
   double progress_ = 0.0;
   IkResult last_;
