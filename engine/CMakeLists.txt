@@ -27,6 +27,7 @@ add_library(prehend_engine
   src/hand_sensors.cpp
   src/collision_world.cpp
   src/sphere_mesh_contact.cpp
+  src/text_format.cpp
   src/recording.cpp
   src/draw_list.cpp
   src/renderer.cpp

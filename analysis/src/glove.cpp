@@ -1,4 +1,5 @@
 #include "prehend/analysis/glove.h"
+#include "prehend/engine/text_format.h"
 
 #include <cerrno>
 #include <cmath>
@@ -31,12 +32,6 @@ std::vector<std::string> split_commas(std::string_view line) {
       start = i + 1;
     }
   return out;
-}
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
 }
 
 // A finite decimal number, the whole field; otherwise an error naming the column.
@@ -144,8 +139,8 @@ std::string glove_calibration_csv(const GloveCalibration& c) {
   std::string out = "sensor,gain,offset\n";
   for (int i = 0; i < kGloveSensorCount; ++i) {
     out += glove_sensor_names()[i];
-    out += format(",%.9g", c.gain[i]);
-    out += format(",%.9g\n", c.offset[i]);
+    out += format_text(",%.9g", c.gain[i]);
+    out += format_text(",%.9g\n", c.offset[i]);
   }
   return out;
 }
@@ -166,7 +161,7 @@ GloveRecording parse_glove_recording(std::string_view text, const std::string& f
       if (at != std::string::npos) {
         r.hand_length = parse_number(trim(line.substr(at + key.size())), "hand_length_m", where);
         if (r.hand_length < 0.12 || r.hand_length > 0.26)
-          throw InputError(where, "hand_length_m " + format("%.3f", r.hand_length) + " is outside 0.12 .. 0.26 m");
+          throw InputError(where, "hand_length_m " + format_text("%.3f", r.hand_length) + " is outside 0.12 .. 0.26 m");
       }
       return;
     }
@@ -199,10 +194,10 @@ GloveRecording parse_glove_recording(std::string_view text, const std::string& f
       if (angle < range.min_deg - kGloveRangeMargin || angle > range.max_deg + kGloveRangeMargin) {
         std::string message = "sensor '";
         message += glove_sensor_names()[i];
-        message += "': raw " + format("%g", s.raw[i]);
-        message += " calibrates to " + format("%.1f", angle);
-        message += " deg, far outside its range " + format("%.0f", range.min_deg);
-        message += " .. " + format("%.0f", range.max_deg);
+        message += "': raw " + format_text("%g", s.raw[i]);
+        message += " calibrates to " + format_text("%.1f", angle);
+        message += " deg, far outside its range " + format_text("%.0f", range.min_deg);
+        message += " .. " + format_text("%.0f", range.max_deg);
         message += " deg (a faulty sensor or the wrong calibration)";
         throw InputError(where, message);
       }
@@ -211,13 +206,13 @@ GloveRecording parse_glove_recording(std::string_view text, const std::string& f
     for (int k = 0; k < 7; ++k) v[k] = parse_number(fields[1 + kGloveSensorCount + k], columns[1 + kGloveSensorCount + k], where);
     const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 0.01)
-      throw InputError(where, "the tracker quaternion has length " + format("%.4f", q.norm()) + ", not 1");
+      throw InputError(where, "the tracker quaternion has length " + format_text("%.4f", q.norm()) + ", not 1");
     s.world_from_wrist = Eigen::Isometry3d::Identity();
     s.world_from_wrist.linear() = q.normalized().toRotationMatrix();
     s.world_from_wrist.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
     if (!r.samples.empty() && s.time <= r.samples.back().time) {
-      std::string message = "time " + format("%.6g", s.time);
-      message += " s does not come after " + format("%.6g", r.samples.back().time);
+      std::string message = "time " + format_text("%.6g", s.time);
+      message += " s does not come after " + format_text("%.6g", r.samples.back().time);
       message += " s on line " + std::to_string(previous_line);
       throw InputError(where, message);
     }
@@ -235,7 +230,7 @@ GloveRecording load_glove_recording(const std::string& path, const GloveCalibrat
 
 std::string glove_recording_csv(const GloveRecording& r) {
   std::string out = "# prehend glove recording (docs/glove-analysis.md)\n";
-  if (r.hand_length > 0) out += "# hand_length_m=" + format("%.6f", r.hand_length) + "\n";
+  if (r.hand_length > 0) out += "# hand_length_m=" + format_text("%.6f", r.hand_length) + "\n";
   out += "time_s";
   for (std::string_view n : glove_sensor_names()) {
     out += ',';
@@ -247,12 +242,12 @@ std::string glove_recording_csv(const GloveRecording& r) {
   }
   out += '\n';
   for (const GloveSample& s : r.samples) {
-    out += format("%.6f", s.time);
-    for (double raw : s.raw) out += format(",%.4f", raw);
+    out += format_text("%.6f", s.time);
+    for (double raw : s.raw) out += format_text(",%.4f", raw);
     const Eigen::Vector3d p = s.world_from_wrist.translation();
     const Eigen::Quaterniond q(s.world_from_wrist.rotation());
-    for (double v : {p.x(), p.y(), p.z()}) out += format(",%.7f", v);
-    for (double v : {q.w(), q.x(), q.y(), q.z()}) out += format(",%.8f", v);
+    for (double v : {p.x(), p.y(), p.z()}) out += format_text(",%.7f", v);
+    for (double v : {q.w(), q.x(), q.y(), q.z()}) out += format_text(",%.8f", v);
     out += '\n';
   }
   return out;

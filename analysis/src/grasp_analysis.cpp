@@ -20,18 +20,13 @@
 #include "prehend/engine/collision_world.h"
 #include "prehend/engine/hand_sensors.h"
 #include "prehend/engine/kinematics.h"
+#include "prehend/engine/text_format.h"
 
 namespace prehend {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr char kSide = 'r';  // the glove is a right-hand glove
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 std::string finger_list(const std::vector<int>& fingers) {
   std::string s;
@@ -213,8 +208,8 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
                      "no grasp of '" + a.object + "': the hand never touches it (is the tracker in the scene's frame?)");
   if (best_length + 1e-9 < o.stable_window) {
     std::string message = "no grasp of '" + a.object + "' is held: the touching fingers never stay the same for ";
-    message += fmt("%.2f s", o.stable_window);
-    message += " (longest " + fmt("%.2f s", best_length);
+    message += format_text("%.2f s", o.stable_window);
+    message += " (longest " + format_text("%.2f s", best_length);
     message += " up to line " + std::to_string(rec.samples[best_to].line) + ")";
     throw InputError(SourceLocation{rec.file, rec.samples[best_from].line}, message);
   }
@@ -522,13 +517,13 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
     // disk: the palm on its face, thumb and fingers converging round its rim
     // within a thin layer under the palm.
     type = "power-disk";
-    a.rule = "palm opposition; thumb and fingers converge (" + fmt("%.2f", a.convergence) + " > 0.25) round a rim under the palm (flatness " +
-             fmt("%.2f", a.flatness) + " < 0.45, spread " + fmt("%.0f deg", a.spread_deg) + "): a disk";
+    a.rule = "palm opposition; thumb and fingers converge (" + format_text("%.2f", a.convergence) + " > 0.25) round a rim under the palm (flatness " +
+             format_text("%.2f", a.flatness) + " < 0.45, spread " + format_text("%.0f deg", a.spread_deg) + "): a disk";
     by_convergence();
     by_flatness();
   } else if (palm && n >= 2 && a.convergence > kConverging) {
     type = "power-sphere";
-    a.rule = "palm opposition; the fingers converge (" + fmt("%.2f", a.convergence) + " > 0.25): a ball";
+    a.rule = "palm opposition; the fingers converge (" + format_text("%.2f", a.convergence) + " > 0.25): a ball";
     by_convergence();
     if (thumb) by_flatness();
   } else if (palm && n >= 1 && !thumb) {
@@ -537,19 +532,19 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
   } else if (palm && n >= 1) {
     const double d = a.fitted_diameter / m.hand_breadth;
     if (n >= 2) by_convergence();
-    std::string why = "palm opposition round a prism (convergence " + fmt("%.2f", a.convergence);
-    why += "), diameter " + fmt("%.2f", d) + " B";
+    std::string why = "palm opposition round a prism (convergence " + format_text("%.2f", a.convergence);
+    why += "), diameter " + format_text("%.2f", d) + " B";
     if (d < thresholds.small_wrap_max_diameter) {
       type = "small-diameter-wrap";
-      why += " < " + fmt("%.2f", thresholds.small_wrap_max_diameter) + " B";
+      why += " < " + format_text("%.2f", thresholds.small_wrap_max_diameter) + " B";
       confidence = std::min(confidence, margin_confidence(d, thresholds.small_wrap_max_diameter, 0.15));
     } else if (d >= thresholds.large_wrap_min_diameter) {
       type = "large-diameter-wrap";
-      why += " >= " + fmt("%.2f", thresholds.large_wrap_min_diameter) + " B";
+      why += " >= " + format_text("%.2f", thresholds.large_wrap_min_diameter) + " B";
       confidence = std::min(confidence, margin_confidence(d, thresholds.large_wrap_min_diameter, 0.15));
     } else {
       type = "medium-wrap";
-      why += " in " + fmt("%.2f", thresholds.small_wrap_max_diameter) + " .. " + fmt("%.2f B", thresholds.large_wrap_min_diameter);
+      why += " in " + format_text("%.2f", thresholds.small_wrap_max_diameter) + " .. " + format_text("%.2f B", thresholds.large_wrap_min_diameter);
       confidence = std::min({confidence, margin_confidence(d, thresholds.small_wrap_max_diameter, 0.15),
                              margin_confidence(d, thresholds.large_wrap_min_diameter, 0.15)});
     }
@@ -562,20 +557,20 @@ GraspAnalysis analyze_glove_recording(const GloveRecording& rec, const GloveCali
     a.rule = "pad opposition of the thumb and one finger";
   } else if (!palm && thumb && n >= 3 && a.convergence > kConverging && a.flatness < kFlat) {
     type = "precision-disk";
-    a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + fmt("%.2f", a.convergence) +
-             " > 0.25) round a rim, their contacts in a thin layer (flatness " + fmt("%.2f", a.flatness) + " < 0.45, spread " +
-             fmt("%.0f deg", a.spread_deg) + "): a disk";
+    a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + format_text("%.2f", a.convergence) +
+             " > 0.25) round a rim, their contacts in a thin layer (flatness " + format_text("%.2f", a.flatness) + " < 0.45, spread " +
+             format_text("%.0f deg", a.spread_deg) + "): a disk";
     by_convergence();
     by_flatness();
   } else if (!palm && thumb && n >= 2 && a.convergence > kConverging) {
     type = n == 2 ? "tripod" : "precision-sphere";
-    a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + fmt("%.2f", a.convergence) + " > 0.25): round";
+    a.rule = "pad opposition, " + std::to_string(n + 1) + " fingers converging (" + format_text("%.2f", a.convergence) + " > 0.25): round";
     by_convergence();
     if (n >= 3) by_flatness();
   } else if (!palm && thumb && n >= 2) {
     type = n == 2 ? "thumb-2-finger" : n == 3 ? "thumb-3-finger" : "thumb-4-finger";
     a.rule = "pad opposition of the thumb and " + std::to_string(n) + " fingers along a prism (convergence " +
-             fmt("%.2f", a.convergence) + " <= 0.25)";
+             format_text("%.2f", a.convergence) + " <= 0.25)";
     by_convergence();
   }
   if (type.empty()) {

@@ -17,16 +17,11 @@
 #include "prehend/engine/recording.h"
 #include "prehend/plans/plan.h"
 #include "prehend/plans/run.h"
+#include "prehend/engine/text_format.h"
 
 namespace prehend {
 namespace {
 
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 // A small deterministic generator (SplitMix64) with Box-Muller normals, so
 // recordings are the same on every platform and standard library.
@@ -59,14 +54,14 @@ std::string scene_xml(const SynthesisCase& c, const Measurements& m) {
   if (c.shape == "cylinder") {
     half_height = c.size.y() / 2;
     half_depth = c.size.x();
-    shape = "<cylinder radius=\"" + fmt("%.6f", c.size.x()) + "\" height=\"" + fmt("%.6f", c.size.y()) + "\"/>";
+    shape = "<cylinder radius=\"" + format_text("%.6f", c.size.x()) + "\" height=\"" + format_text("%.6f", c.size.y()) + "\"/>";
   } else if (c.shape == "sphere") {
     half_height = half_depth = c.size.x();
-    shape = "<sphere radius=\"" + fmt("%.6f", c.size.x()) + "\"/>";
+    shape = "<sphere radius=\"" + format_text("%.6f", c.size.x()) + "\"/>";
   } else if (c.shape == "box") {
     half_height = c.size.y() / 2;
     half_depth = c.size.z() / 2;
-    shape = "<box size=\"" + fmt("%.6f", c.size.x()) + " " + fmt("%.6f", c.size.y()) + " " + fmt("%.6f", c.size.z()) + "\"/>";
+    shape = "<box size=\"" + format_text("%.6f", c.size.x()) + " " + format_text("%.6f", c.size.y()) + " " + format_text("%.6f", c.size.z()) + "\"/>";
   } else {
     throw InputError("synthesis: unknown shape '" + c.shape + "' (cylinder, sphere or box)");
   }
@@ -76,15 +71,15 @@ std::string scene_xml(const SynthesisCase& c, const Measurements& m) {
   xml += "<scene version=\"1\" name=\"glove\" tolerance=\"2mm\">\n";
   xml += "  <object name=\"table\" mass=\"30kg\" friction=\"0.6\" support=\"true\">\n";
   xml += "    <pose position=\"0 0.45 0.50\"/><box size=\"1.2 0.9 0.6\"/>\n  </object>\n";
-  xml += "  <object name=\"" + c.object + "\" mass=\"" + fmt("%.4f", c.mass) + "kg\" friction=\"0.8\">\n";
-  xml += "    <pose position=\"" + fmt("%.6f", x);
-  xml += " " + fmt("%.6f", 0.90 + half_height);
-  xml += " " + fmt("%.6f", z) + "\"/>";
+  xml += "  <object name=\"" + c.object + "\" mass=\"" + format_text("%.4f", c.mass) + "kg\" friction=\"0.8\">\n";
+  xml += "    <pose position=\"" + format_text("%.6f", x);
+  xml += " " + format_text("%.6f", 0.90 + half_height);
+  xml += " " + format_text("%.6f", z) + "\"/>";
   xml += shape;
   xml += "\n  </object>\n";
-  xml += "  <human name=\"subject\" stature=\"" + fmt("%.6f", m.stature);
-  xml += "\" hand_length=\"" + fmt("%.6f", m.hand_length);
-  xml += "\" hand_breadth=\"" + fmt("%.6f", m.hand_breadth) + "\">\n";
+  xml += "  <human name=\"subject\" stature=\"" + format_text("%.6f", m.stature);
+  xml += "\" hand_length=\"" + format_text("%.6f", m.hand_length);
+  xml += "\" hand_breadth=\"" + format_text("%.6f", m.hand_breadth) + "\">\n";
   xml += "    <pose position=\"0 0 0\" facing=\"0\"/>\n  </human>\n</scene>\n";
   return xml;
 }
@@ -96,7 +91,7 @@ SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir
   g.what = c;
   const Measurements m = measurements_for_hand_length(c.hand_length);
   std::filesystem::create_directories(dir);
-  const std::string name = c.grasp_type + "_" + c.object + "_hand" + fmt("%.0f", c.hand_length * 1000);
+  const std::string name = c.grasp_type + "_" + c.object + "_hand" + format_text("%.0f", c.hand_length * 1000);
   g.scene_file = (std::filesystem::path(dir) / (name + ".xml")).string();
   write_file_atomically(g.scene_file, scene_xml(c, m));
   std::string plan_xml = "<plan version=\"1\" name=\"" + name + "\" scene=\"" + name + ".xml\" human=\"subject\" time_limit=\"6s\">\n";
@@ -190,7 +185,7 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
     throw InputError("synthesis: no sensor '" + name + "'");
   };
   auto position = [](const Eigen::Vector3d& p) {
-    return "position=\"" + fmt("%.6f", p.x()) + " " + fmt("%.6f", p.y()) + " " + fmt("%.6f", p.z()) + "\"";
+    return "position=\"" + format_text("%.6f", p.x()) + " " + format_text("%.6f", p.y()) + " " + format_text("%.6f", p.z()) + "\"";
   };
   // Where a fingertip of `finger` is in a posture (world).
   const std::vector<std::string> chains = finger_chain_names('r');
@@ -207,14 +202,14 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
     double r = 0;
     const Eigen::Vector3d palm = sensor_world("r_palm", &r);
     const double top = palm.y() - r + 0.0005, height = 0.20;
-    pose = "<pose position=\"" + fmt("%.6f", palm.x()) + " " + fmt("%.6f", top - height / 2) + " " + fmt("%.6f", palm.z() + 0.05) + "\"/>";
-    shape = "<box size=\"0.300000 " + fmt("%.6f", height) + " 0.300000\"/>";
+    pose = "<pose position=\"" + format_text("%.6f", palm.x()) + " " + format_text("%.6f", top - height / 2) + " " + format_text("%.6f", palm.z() + 0.05) + "\"/>";
+    shape = "<box size=\"0.300000 " + format_text("%.6f", height) + " 0.300000\"/>";
   } else if (c.grasp_type == "button-press") {
     double r = 0;
     const Eigen::Vector3d tip = sensor_world("r_fingertip_2", &r);
     const double front = tip.z() + r - 0.0005, depth = 0.008;
-    pose = "<pose position=\"" + fmt("%.6f", tip.x()) + " " + fmt("%.6f", tip.y()) + " " + fmt("%.6f", front + depth / 2) + "\" rotation=\"90 0 0\"/>";
-    shape = "<cylinder radius=\"0.010000\" height=\"" + fmt("%.6f", depth) + "\"/>";
+    pose = "<pose position=\"" + format_text("%.6f", tip.x()) + " " + format_text("%.6f", tip.y()) + " " + format_text("%.6f", front + depth / 2) + "\" rotation=\"90 0 0\"/>";
+    shape = "<cylinder radius=\"0.010000\" height=\"" + format_text("%.6f", depth) + "\"/>";
   } else if (disk) {
     // A disk lying flat (its axis vertical, along the palm normal) under the
     // palm: power-disk with its top face 0.5 mm into the palm sensor (the
@@ -230,7 +225,7 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
     const Eigen::Vector3d centre = 0.5 * (fingers_closed + tip_in(postures.closed, 1));
     const double top = c.grasp_type == "power-disk" ? palm.y() - r + 0.0005 : palm.y() - r - type.palm_clearance;
     pose = "<pose " + position(Eigen::Vector3d(centre.x(), top - height / 2, centre.z())) + "/>";
-    shape = "<cylinder radius=\"" + fmt("%.6f", radius) + "\" height=\"" + fmt("%.6f", height) + "\"/>";
+    shape = "<cylinder radius=\"" + format_text("%.6f", radius) + "\" height=\"" + format_text("%.6f", height) + "\"/>";
   } else if (lateral) {
     // A card (size: length, width, thickness) against the radial side of
     // the curled index's middle phalanx (the thumb side, +Z of the wrist
@@ -254,26 +249,26 @@ SynthesizedGrasp synthesize_placed_grasp(const SynthesisCase& c, const std::stri
     // Box x across (the thickness), y along `out`; the rotation about world X
     // (the palm-down wrist's +Z) that takes box y to `out`.
     const double angle = std::atan2(out.z(), out.y()) * 180.0 / std::numbers::pi;
-    pose = "<pose " + position(at) + " rotation=\"" + fmt("%.4f", angle) + " 0 0\"/>";
-    shape = "<box size=\"" + fmt("%.6f", thickness) + " " + fmt("%.6f", length) + " " + fmt("%.6f", width) + "\"/>";
+    pose = "<pose " + position(at) + " rotation=\"" + format_text("%.4f", angle) + " 0 0\"/>";
+    shape = "<box size=\"" + format_text("%.6f", thickness) + " " + format_text("%.6f", length) + " " + format_text("%.6f", width) + "\"/>";
   } else {  // hook: a bar across the proximal phalanges near the PIPs, clear of them and beyond the thumb's reach
     const Eigen::Vector3d mcp = state.world_from_joint[body.joint("r_metacarpophalangeal_3")].translation();
     const Eigen::Vector3d pip = state.world_from_joint[body.joint("r_carpal_proximal_interphalangeal_3")].translation();
     const double bar = 0.012;
     const Eigen::Vector3d at = 0.2 * mcp + 0.8 * pip + world_from_wrist_rotation.col(0) * (body.segment_radius(body.joint("r_metacarpophalangeal_3")) + bar + 0.003);
-    pose = "<pose position=\"" + fmt("%.6f", at.x()) + " " + fmt("%.6f", at.y()) + " " + fmt("%.6f", at.z()) + "\" rotation=\"0 0 90\"/>";
-    shape = "<cylinder radius=\"" + fmt("%.6f", bar) + "\" height=\"0.300000\"/>";
+    pose = "<pose position=\"" + format_text("%.6f", at.x()) + " " + format_text("%.6f", at.y()) + " " + format_text("%.6f", at.z()) + "\" rotation=\"0 0 90\"/>";
+    shape = "<cylinder radius=\"" + format_text("%.6f", bar) + "\" height=\"0.300000\"/>";
   }
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml += "<!-- Generated by prehend's glove synthesis (analysis/src/synthesis.cpp): a placed " + c.grasp_type + ". -->\n";
   xml += "<scene version=\"1\" name=\"glove\" tolerance=\"2mm\">\n";
   xml += "  <object name=\"" + c.object + "\" mass=\"2kg\" friction=\"0.8\" fixed=\"true\">\n    " + pose + shape + "\n  </object>\n";
-  xml += "  <human name=\"subject\" stature=\"" + fmt("%.6f", m.stature);
-  xml += "\" hand_length=\"" + fmt("%.6f", m.hand_length);
-  xml += "\" hand_breadth=\"" + fmt("%.6f", m.hand_breadth) + "\">\n";
+  xml += "  <human name=\"subject\" stature=\"" + format_text("%.6f", m.stature);
+  xml += "\" hand_length=\"" + format_text("%.6f", m.hand_length);
+  xml += "\" hand_breadth=\"" + format_text("%.6f", m.hand_breadth) + "\">\n";
   xml += "    <pose position=\"0 0 0\" facing=\"0\"/>\n  </human>\n</scene>\n";
   std::filesystem::create_directories(dir);
-  const std::string name = c.grasp_type + "_" + c.object + "_hand" + fmt("%.0f", c.hand_length * 1000);
+  const std::string name = c.grasp_type + "_" + c.object + "_hand" + format_text("%.0f", c.hand_length * 1000);
   g.scene_file = (std::filesystem::path(dir) / (name + ".xml")).string();
   write_file_atomically(g.scene_file, xml);
   const Scene scene = load_scene(g.scene_file);

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "prehend/engine/error.h"
+#include "prehend/engine/text_format.h"
 
 namespace prehend {
 namespace {
@@ -45,12 +46,6 @@ constexpr std::array<Threshold, 15> kThresholds{{
     {"hook-max-diameter", &GraspChoiceConfig::hook_max_diameter},
 }};
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
-  return buf;
-}
-
 // The part as the rules see it (m).
 struct PartSize {
   std::string kind;    // cylinder, sphere, box
@@ -67,7 +62,7 @@ PartSize measure(const Primitive& p) {
     case PrimitiveKind::Sphere:
       s.kind = "sphere";
       s.diameter = s.largest = s.thickness = 2 * p.radius;
-      s.text = format("sphere Ø %.0f mm", 1000 * s.diameter);
+      s.text = format_text("sphere Ø %.0f mm", 1000 * s.diameter);
       break;
     case PrimitiveKind::Cylinder:
     case PrimitiveKind::Capsule:
@@ -76,7 +71,7 @@ PartSize measure(const Primitive& p) {
       s.height = 2 * p.half_height + (p.kind == PrimitiveKind::Capsule ? 2 * p.radius : 0.0);
       s.largest = std::max(s.diameter, s.height);
       s.thickness = std::min(s.diameter, s.height);
-      s.text = format("cylinder Ø %.0f mm, height %.0f mm", 1000 * s.diameter, 1000 * s.height);
+      s.text = format_text("cylinder Ø %.0f mm, height %.0f mm", 1000 * s.diameter, 1000 * s.height);
       break;
     case PrimitiveKind::Box: {
       s.kind = "box";
@@ -85,7 +80,7 @@ PartSize measure(const Primitive& p) {
       s.thickness = s.diameter = e[0];
       s.largest = e[2];
       s.height = e[1];
-      s.text = format("box %.0f × %.0f × %.0f mm", 1000 * e[0], 1000 * e[1], 1000 * e[2]);
+      s.text = format_text("box %.0f × %.0f × %.0f mm", 1000 * e[0], 1000 * e[1], 1000 * e[2]);
       break;
     }
   }
@@ -137,7 +132,7 @@ GraspChoice choose_grasp(const SceneObject& object, const GraspPart& part, const
                          const GraspChoiceConfig& c) {
   const PartSize s = measure(part.primitive);
   const double B = hand.breadth, L = hand.length, m = object.mass;
-  const std::string given = s.text + format(", mass %.2f kg, hand %.0f × %.0f mm", m, 1000 * L, 1000 * B);
+  const std::string given = s.text + format_text(", mass %.2f kg, hand %.0f × %.0f mm", m, 1000 * L, 1000 * B);
   GraspChoice out;
   auto decide = [&](const char* type, const char* rule, const std::string& why) {
     out.type = type;
@@ -151,11 +146,11 @@ GraspChoice choose_grasp(const SceneObject& object, const GraspPart& part, const
     out.non_prehensile = true;
     const std::string fixed = object.fixed     ? std::string("mounted")
                               : object.support ? std::string("a support")
-                                               : format("%.1f kg ≥ %.1f kg", m, c.fixed_mass);
+                                               : format_text("%.1f kg ≥ %.1f kg", m, c.fixed_mass);
     if (s.largest <= c.button_max_size * B)
-      return decide("button-press", "fixed, small", fixed + format(", largest %.2f B ≤ %.2f B", s.largest / B, c.button_max_size));
+      return decide("button-press", "fixed, small", fixed + format_text(", largest %.2f B ≤ %.2f B", s.largest / B, c.button_max_size));
     if (s.kind == "cylinder" && s.diameter <= c.hook_max_diameter * B && s.height >= B)
-      return decide("hook", "fixed, bar", fixed + format(", Ø %.2f B ≤ %.2f B", s.diameter / B, c.hook_max_diameter));
+      return decide("hook", "fixed, bar", fixed + format_text(", Ø %.2f B ≤ %.2f B", s.diameter / B, c.hook_max_diameter));
     return decide("platform-push", "fixed", fixed + ": it is pushed, not lifted");
   }
 
@@ -163,68 +158,68 @@ GraspChoice choose_grasp(const SceneObject& object, const GraspPart& part, const
   const bool round = s.kind != "box";
   if (round ? s.diameter > c.one_hand_max_diameter * L : s.diameter > c.one_hand_max_width * L) {
     out.two_hands = true;
-    const std::string why = round ? format("Ø %.2f L > %.2f L for one hand", s.diameter / L, c.one_hand_max_diameter)
-                                  : format("narrowest width %.2f L > %.2f L for one hand", s.diameter / L, c.one_hand_max_width);
+    const std::string why = round ? format_text("Ø %.2f L > %.2f L for one hand", s.diameter / L, c.one_hand_max_diameter)
+                                  : format_text("narrowest width %.2f L > %.2f L for one hand", s.diameter / L, c.one_hand_max_width);
     return decide(s.kind == "sphere" ? "power-sphere" : "large-diameter-wrap", "too large", why);
   }
   if (m >= c.two_hands_mass) {
     out.two_hands = true;
     return decide(s.kind == "sphere" ? "power-sphere" : "large-diameter-wrap", "too heavy",
-                  format("%.1f kg ≥ %.1f kg for one hand", m, c.two_hands_mass));
+                  format_text("%.1f kg ≥ %.1f kg for one hand", m, c.two_hands_mass));
   }
 
   // Too small for more than two fingers: a pinch (paper 001 §4.2).
   if (s.largest < c.pinch_max_length * B)
     return decide("thumb-index-pinch", "too small",
-                  format("largest extent %.2f B < %.2f B: room for two fingers only", s.largest / B, c.pinch_max_length));
+                  format_text("largest extent %.2f B < %.2f B: room for two fingers only", s.largest / B, c.pinch_max_length));
 
   // Thin and flat (a card, a key): between the thumb and the index's side.
   if (s.kind == "box" && s.thickness < c.flat_max_thickness * B)
-    return decide("lateral-pinch", "flat", format("thickness %.3f B < %.2f B", s.thickness / B, c.flat_max_thickness));
+    return decide("lateral-pinch", "flat", format_text("thickness %.3f B < %.2f B", s.thickness / B, c.flat_max_thickness));
 
   const bool power = task == GraspTask::Power || (task == GraspTask::Any && m >= c.power_mass);
   const std::string by_mass = task == GraspTask::Power       ? std::string("power: the task asks for it")
                               : task == GraspTask::Precision ? std::string("precision: the task asks for it")
-                              : power ? format("power: %.2f kg ≥ %.2f kg", m, c.power_mass)
-                                      : format("precision: %.2f kg < %.2f kg", m, c.power_mass);
+                              : power ? format_text("power: %.2f kg ≥ %.2f kg", m, c.power_mass)
+                                      : format_text("precision: %.2f kg < %.2f kg", m, c.power_mass);
 
   if (s.kind == "cylinder" && s.diameter < c.thin_max_diameter * B && !power)
-    return decide("thumb-index-pinch", "thin", by_mass + format("; Ø %.2f B < %.2f B", s.diameter / B, c.thin_max_diameter));
+    return decide("thumb-index-pinch", "thin", by_mass + format_text("; Ø %.2f B < %.2f B", s.diameter / B, c.thin_max_diameter));
 
   if (s.kind == "sphere") {
     if (power) return decide("power-sphere", "sphere", by_mass);
     if (s.diameter <= c.tripod_max_diameter * B)
-      return decide("tripod", "small sphere", by_mass + format("; Ø %.2f B ≤ %.2f B", s.diameter / B, c.tripod_max_diameter));
+      return decide("tripod", "small sphere", by_mass + format_text("; Ø %.2f B ≤ %.2f B", s.diameter / B, c.tripod_max_diameter));
     if (s.diameter <= c.precision_sphere_max_diameter * B)
-      return decide("precision-sphere", "sphere", by_mass + format("; Ø %.2f B ≤ %.2f B", s.diameter / B,
+      return decide("precision-sphere", "sphere", by_mass + format_text("; Ø %.2f B ≤ %.2f B", s.diameter / B,
                                                                    c.precision_sphere_max_diameter));
     return decide("power-sphere", "sphere fills the hand",
-                  by_mass + format(", but Ø %.2f B > %.2f B fills the hand", s.diameter / B, c.precision_sphere_max_diameter));
+                  by_mass + format_text(", but Ø %.2f B > %.2f B fills the hand", s.diameter / B, c.precision_sphere_max_diameter));
   }
 
   if (s.kind == "cylinder" && s.height < c.disk_max_height * s.diameter)
     return decide(power ? "power-disk" : "precision-disk", "disk",
-                  by_mass + format("; height %.2f × Ø < %.2f × Ø", s.height / s.diameter, c.disk_max_height));
+                  by_mass + format_text("; height %.2f × Ø < %.2f × Ø", s.height / s.diameter, c.disk_max_height));
 
   // Prismatic: wraps by diameter (power), thumb and fingers by length (precision).
   const double d = s.diameter / B;
   const char* across = s.kind == "box" ? "; width" : "; Ø";
   if (power) {
     if (d <= c.small_wrap_max_diameter)
-      return decide("small-diameter-wrap", "power, thin", by_mass + across + format(" %.2f B ≤ %.2f B", d, c.small_wrap_max_diameter));
+      return decide("small-diameter-wrap", "power, thin", by_mass + across + format_text(" %.2f B ≤ %.2f B", d, c.small_wrap_max_diameter));
     if (d >= c.large_wrap_min_diameter)
-      return decide("large-diameter-wrap", "power, thick", by_mass + across + format(" %.2f B ≥ %.2f B", d, c.large_wrap_min_diameter));
-    return decide("medium-wrap", "power", by_mass + across + format(" %.2f B between %.2f and %.2f B", d, c.small_wrap_max_diameter,
+      return decide("large-diameter-wrap", "power, thick", by_mass + across + format_text(" %.2f B ≥ %.2f B", d, c.large_wrap_min_diameter));
+    return decide("medium-wrap", "power", by_mass + across + format_text(" %.2f B between %.2f and %.2f B", d, c.small_wrap_max_diameter,
                                                                       c.large_wrap_min_diameter));
   }
   if (s.kind == "cylinder" && d <= c.small_wrap_max_diameter)
-    return decide("light-tool-wrap", "light handle", by_mass + format("; Ø %.2f B ≤ %.2f B", d, c.small_wrap_max_diameter));
+    return decide("light-tool-wrap", "light handle", by_mass + format_text("; Ø %.2f B ≤ %.2f B", d, c.small_wrap_max_diameter));
   // Precision: as many fingers as fit along the part, a finger a quarter of B.
   const double along = s.kind == "cylinder" ? s.height : s.largest;
   const int fingers = std::clamp(static_cast<int>(along / (0.25 * B)), 1, 4);
   static constexpr const char* kByFingers[] = {"thumb-index-pinch", "thumb-2-finger", "thumb-3-finger", "thumb-4-finger"};
   return decide(kByFingers[fingers - 1], "precision, by length",
-                by_mass + format("; %.0f mm along the part: room for %.0f finger(s)", 1000 * along, fingers));
+                by_mass + format_text("; %.0f mm along the part: room for %d finger(s)", 1000 * along, fingers));
 }
 
 }  // namespace prehend
