@@ -16,6 +16,37 @@ double min_jerk(double tau) {
 
 // ---------------------------------------------------------------- MoveJoints
 
+namespace {
+
+// The motor programs' look-ahead (paper 001 §4.3's dichotomy checks a step
+// before taking it): with scratch.q set to the step's posture, pose the
+// subtree at `base` from its parent's transform this tick (the sensors are
+// all on it) and ask whether any of `sensors` would be deeper than the
+// tolerance, and deeper than `deeper_than` (m: what it is in already, for
+// moves that may leave an object but not go further into it).
+bool any_too_deep(const MotorContext& ctx, JointId base, std::span<const SensorId> sensors, BodyState& scratch,
+                  std::vector<SensorContact>& query, double deeper_than = 0.0) {
+  scratch.world_from_body = ctx.state.world_from_body;
+  const JointId parent = ctx.body.parent(base);
+  if (parent != kNoParent) scratch.world_from_joint[parent] = ctx.state.world_from_joint[parent];
+  update_subtree(ctx.body, base, scratch);
+  ctx.world.query(sensors, scratch, query);
+  for (const SensorContact& c : query)
+    if (c.state == ContactState::Collide && c.depth > deeper_than + 1e-6) return true;
+  return false;
+}
+
+// The deepest any of `sensors` is in anything after the last pass (m).
+double deepest_of(const CollisionWorld& world, std::span<const SensorId> sensors) {
+  double deepest = 0.0;
+  for (const SensorContact& c : world.contacts())
+    if (std::find(sensors.begin(), sensors.end(), c.sensor) != sensors.end()) deepest = std::max(deepest, c.depth);
+  return deepest;
+}
+
+}  // namespace
+
+
 MoveJointsProgram::MoveJointsProgram(std::string name, std::vector<DofId> dofs, std::vector<Keyframe> keyframes,
                                      int priority)
     : MotorProgram(std::move(name), std::move(dofs), priority), keys_(std::move(keyframes)) {}
@@ -62,25 +93,15 @@ double MoveJointsProgram::value_at(double t, std::size_t k) const {
   return keys_.back().values[k];
 }
 
-// Poses the guarded chain at `targets` (its parent as this tick) and asks
-// whether a sensor of it would be deeper than the tolerance, and deeper than
-// the chain is now (a step that takes it out of what it is in is no worse).
+// Whether the guarded chain at `targets` would be deeper than the tolerance,
+// and deeper than it is now (a step that takes it out of what it is in is
+// no worse).
 bool MoveJointsProgram::too_deep(const MotorContext& ctx, const Guard& g, std::span<const double> targets) {
-  double now = 0.0;
-  for (const SensorContact& c : ctx.world.contacts())
-    if (std::find(g.sensors.begin(), g.sensors.end(), c.sensor) != g.sensors.end()) now = std::max(now, c.depth);
   BodyState& s = *scratch_;
   s.q = ctx.state.q;
   for (std::size_t k : g.dofs) s.q[dofs_[k]] = targets[k];
   ctx.body.constrain(s.q);
-  s.world_from_body = ctx.state.world_from_body;
-  const JointId parent = ctx.body.parent(g.base);
-  if (parent != kNoParent) s.world_from_joint[parent] = ctx.state.world_from_joint[parent];
-  update_subtree(ctx.body, g.base, s);
-  ctx.world.query(g.sensors, s, query_);
-  for (const SensorContact& c : query_)
-    if (c.state == ContactState::Collide && c.depth > now + 1e-6) return true;
-  return false;
+  return any_too_deep(ctx, g.base, g.sensors, s, query_, deepest_of(ctx.world, g.sensors));
 }
 
 void MoveJointsProgram::update(const MotorContext& ctx, std::span<double> targets) {
@@ -214,46 +235,17 @@ void ReachProgram::update(const MotorContext& ctx, std::span<double> targets) {
   if (tau >= 1.0) finish();
 }
 
+// Whether this tick's arm posture would take a guarded sensor deeper than
+// the tolerance, and deeper than it is now.
 bool ReachProgram::deepens(const MotorContext& ctx) {
-  double now = 0.0;
-  for (const SensorContact& c : ctx.world.contacts())
-    if (std::find(guard_sensors_.begin(), guard_sensors_.end(), c.sensor) != guard_sensors_.end()) now = std::max(now, c.depth);
   BodyState& s = *scratch_;
   s.q = ctx.state.q;
   for (DofId d : dofs_) s.q[d] = q_[d];
-  s.world_from_body = ctx.state.world_from_body;
-  const JointId base = arm_.joints.front();
-  const JointId parent = ctx.body.parent(base);
-  if (parent != kNoParent) s.world_from_joint[parent] = ctx.state.world_from_joint[parent];
-  update_subtree(ctx.body, base, s);
-  ctx.world.query(guard_sensors_, s, query_);
-  for (const SensorContact& c : query_)
-    if (c.state == ContactState::Collide && c.depth > now + 1e-6) return true;
-  return false;
+  return any_too_deep(ctx, arm_.joints.front(), guard_sensors_, s, query_, deepest_of(ctx.world, guard_sensors_));
 }
 
 // ------------------------------------------------------------------ Approach
 
-namespace {
-
-// The motor programs' look-ahead (paper 001 §4.3's dichotomy checks a step
-// before taking it): with scratch.q set to the step's posture, pose the
-// subtree at `base` from its parent's transform this tick (the sensors are
-// all on it) and ask whether any of `sensors` would be deeper than the
-// tolerance.
-bool any_too_deep(const MotorContext& ctx, JointId base, std::span<const SensorId> sensors, BodyState& scratch,
-                  std::vector<SensorContact>& query) {
-  scratch.world_from_body = ctx.state.world_from_body;
-  const JointId parent = ctx.body.parent(base);
-  scratch.world_from_joint[parent] = ctx.state.world_from_joint[parent];
-  update_subtree(ctx.body, base, scratch);
-  ctx.world.query(sensors, scratch, query);
-  for (const SensorContact& c : query)
-    if (c.state == ContactState::Collide) return true;
-  return false;
-}
-
-}  // namespace
 
 ApproachProgram::ApproachProgram(std::string name, const Body& body, const Chain& arm, const Eigen::Isometry3d& tip_from_tool,
                                  const Eigen::Vector3d& direction, double distance, double speed,
