@@ -31,12 +31,7 @@ ProgramId let_go(BehaviorContext& ctx, Hand& hand, double duration, const std::f
   // Each finger opens only where its segments stay out of what it let go
   // (and of anything else); a finger in the way waits until the hand has
   // moved off.
-  for (int f = 1; f <= 5; ++f) {
-    const std::array<SensorId, 4> sensors = detail::finger_sensors(hand, f);
-    std::vector<std::size_t> dofs(hand.fingers[f - 1]->dofs.size());
-    for (std::size_t k = 0; k < dofs.size(); ++k) dofs[k] = detail::finger_first_dof(hand, f) + k;
-    open->guard(hand.fingers[f - 1]->joints.front(), std::vector<SensorId>(sensors.begin(), sensors.end()), dofs);
-  }
+  detail::guard_fingers(*open, hand);
   return run(std::move(open));
 }
 

@@ -7,6 +7,7 @@
 
 #include "prehend/behaviors/behavior.h"
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/motor/programs.h"
 
 namespace prehend::detail {
 
@@ -35,6 +36,19 @@ inline std::array<SensorId, 4> finger_sensors(const Hand& hand, int f) {
 
 /// The palm's sensor (the hand's last).
 inline SensorId palm_sensor(const Hand& hand) { return hand.first_sensor + 20; }
+
+/// Guards each finger of a move of all of `hand`'s finger DOFs (in
+/// finger_dofs order): a finger whose next step would take one of its
+/// segments deeper than the tolerance into anything waits where it is
+/// (MoveJointsProgram::guard).
+inline void guard_fingers(MoveJointsProgram& move, const Hand& hand) {
+  for (int f = 1; f <= 5; ++f) {
+    const std::array<SensorId, 4> sensors = finger_sensors(hand, f);
+    std::vector<std::size_t> dofs(hand.fingers[f - 1]->dofs.size());
+    for (std::size_t k = 0; k < dofs.size(); ++k) dofs[k] = finger_first_dof(hand, f) + k;
+    move.guard(hand.fingers[f - 1]->joints.front(), std::vector<SensorId>(sensors.begin(), sensors.end()), dofs);
+  }
+}
 
 /// What the hand touches of the object now, for the report and the grasp's
 /// quality (grasp.cpp).

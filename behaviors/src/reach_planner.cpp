@@ -9,9 +9,12 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 
 #include "hand_support.h"
+#include "motion_planner.h"
 #include "prehend/engine/arm_ik.h"
 
 namespace prehend::detail {
@@ -19,6 +22,7 @@ namespace prehend::detail {
 namespace {
 
 constexpr double kMaxStandoff = 0.03;  // m: farther, the fingers no longer reach round the part
+constexpr double kMaxRise = 0.03;      // m a grasp pose may rise off a support it sinks into
 
 // Checks postures of the hand against the scene without moving anything:
 // clear when no sensor is deeper than the tolerance in anything and none
@@ -36,23 +40,35 @@ class ClearanceCheck {
     return blocker(q, finger_values, resting) == Blocker::None;
   }
 
-  enum class Blocker { None, Target, Other };
+  enum class Blocker { None, Target, Support, Other };
   /// What keeps the hand from being clear: nothing, only the target (the
-  /// hand is too close to it), or something else.
+  /// hand is too close to it), only a support it sinks into (the fingers
+  /// below a glass's middle meet the table: support_depth() says how deep),
+  /// or something else.
   Blocker blocker(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
     scratch_.q = q;
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
     ctx_.actor.body->constrain(scratch_.q);
     forward_kinematics(*ctx_.actor.body, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
-    Blocker b = Blocker::None;
-    for (const SensorContact& c : contacts_)
-      if (c.state == ContactState::Collide || (c.object != target_ && !(resting && ctx_.scene.objects[c.object].support))) {
-        if (c.object != target_) return Blocker::Other;
-        b = Blocker::Target;
+    bool target = false;
+    support_depth_ = 0.0;
+    for (const SensorContact& c : contacts_) {
+      const bool support = ctx_.scene.objects[c.object].support;
+      if (c.object == target_) {
+        target = target || c.state == ContactState::Collide;
+      } else if (resting && support) {
+        // Resting on it, with half the tolerance left for the arm's tracking.
+        if (c.depth > 0.5 * ctx_.world.tolerance()) support_depth_ = std::max(support_depth_, c.depth);
+      } else {
+        return Blocker::Other;
       }
-    return b;
+    }
+    if (target) return Blocker::Target;
+    return support_depth_ > 0.0 ? Blocker::Support : Blocker::None;
   }
+  /// How deep the hand was in a support at the last blocker() (m).
+  double support_depth() const { return support_depth_; }
 
   /// Closes each of the type's active fingers alone from `preshape` towards
   /// `closed` along a straight path in joint space, as the grasp will (paper
@@ -115,6 +131,7 @@ class ClearanceCheck {
   std::vector<SensorId> sensors_;
   std::vector<DofId> fingers_;
   std::vector<SensorContact> contacts_;
+  double support_depth_ = 0.0;
 };
 
 Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
@@ -124,11 +141,186 @@ Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, d
   return out;
 }
 
+// What plan_way needs: the check, the body now and leaned, the arm's IK,
+// the DOFs of the trunk and fingers, the finger postures, and the arm's
+// pre-grasp posture with the two poses of the approach.
+struct WayQuery {
+  ClearanceCheck& check;
+  const Body& body;
+  const BodyState& now;
+  const BodyState& leaned;
+  const ArmIk& ik;
+  const std::vector<DofId>& spine;
+  const std::vector<DofId>& fingers;
+  const std::vector<double>& current, &wide, &preshape;
+  const Eigen::VectorXd& q_pre;
+  const Eigen::Isometry3d& pre, &grasp;
+  const Eigen::VectorXd& levers;  ///< per DOF of the path: how far a hand sensor may be from its axis (m)
+  double max_step;                ///< m a sensor may move between two checked postures
+  std::uint32_t seed;
+  bool planned = false;  ///< out: the transport needed the motion planner
+};
+
+constexpr int kApproachSamples = 8;
+
+// For each DOF of a reach's path (the arm's, the trunk's, the fingers'), a
+// bound on how far any of the hand's sensors is from its axis, whatever the
+// posture: the lengths of the segments between (triangle inequality), the
+// hand's length beyond the wrist; for the trunk, its distance to the shoulder now.
+Eigen::VectorXd sensor_levers(const Body& body, const BodyState& now, const Chain& arm, const std::vector<DofId>& spine,
+                              std::size_t finger_count) {
+  const double hand = 1.1 * body.measurements().hand_length + 0.01;
+  std::vector<double> from_joint(arm.joints.size());  // to the wrist, along the chain
+  double beyond = 0.0;
+  for (std::size_t k = arm.joints.size(); k-- > 0;) {
+    from_joint[k] = beyond;
+    beyond += body.offset(arm.joints[k]).norm();
+  }
+  Eigen::VectorXd levers(static_cast<Eigen::Index>(arm.dofs.size() + spine.size() + finger_count));
+  Eigen::Index i = 0;
+  for (DofId d : arm.dofs) {
+    const auto at = std::find(arm.joints.begin(), arm.joints.end(), body.dof_joint(d)) - arm.joints.begin();
+    levers[i++] = from_joint[static_cast<std::size_t>(at)] + hand;
+  }
+  const Eigen::Vector3d shoulder = now.world_from_joint[arm.joints.front()].translation();
+  for (DofId d : spine)
+    levers[i++] = (shoulder - now.world_from_joint[body.dof_joint(d)].translation()).norm() + beyond + hand + 0.05;
+  for (std::size_t k = 0; k < finger_count; ++k) levers[i++] = hand;
+  return levers;
+}
+
+// The reach as one path in joint space over the arm's DOFs, the trunk's and
+// the fingers' (in that order): from the posture now to the pre-grasp
+// posture, the fingers opening to wide by three quarters of the way, then in
+// along the approach, the fingers going to the pre-shape. Every posture the
+// path passes is checked as the program will take it; none when it is not
+// clear.
+std::optional<JointPath> plan_way(WayQuery& w) {
+  const std::vector<DofId>& arm = w.ik.chain().dofs;
+  const std::size_t na = arm.size(), ns = w.spine.size(), nf = w.fingers.size();
+  const Eigen::Index n = static_cast<Eigen::Index>(na + ns + nf);
+  auto full = [&](const Eigen::VectorXd& q, const std::vector<double>& fingers) {
+    Eigen::VectorXd x(n);
+    for (std::size_t k = 0; k < na; ++k) x[k] = q[arm[k]];
+    for (std::size_t k = 0; k < ns; ++k) x[na + k] = q[w.spine[k]];
+    for (std::size_t k = 0; k < nf; ++k) x[na + ns + k] = fingers[k];
+    return x;
+  };
+  Eigen::VectorXd body_q = w.now.q;
+  std::vector<double> finger_values(nf);
+  auto posed = [&](const Eigen::VectorXd& x) -> const Eigen::VectorXd& {
+    for (std::size_t k = 0; k < na; ++k) body_q[arm[k]] = x[k];
+    for (std::size_t k = 0; k < ns; ++k) body_q[w.spine[k]] = x[na + k];
+    for (std::size_t k = 0; k < nf; ++k) finger_values[k] = x[na + ns + k];
+    return body_q;
+  };
+  // On the way nothing is touched; at the end of the approach the hand may
+  // rest on the support.
+  auto clear_on_way = [&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, false); };
+  const SegmentCheck on_way{clear_on_way, w.levers, w.max_step};
+
+  // The approach: IK along the straight line, tracked from the pre-grasp posture.
+  std::vector<Eigen::VectorXd> approach{full(w.q_pre, w.wide)};
+  {
+    IkOptions track;
+    track.max_attempts = 1;
+    Eigen::VectorXd q = w.q_pre;
+    std::vector<double> fingers(nf);
+    for (int k = 1; k <= kApproachSamples; ++k) {
+      const double u = double(k) / kApproachSamples;
+      if (!w.ik.solve(w.leaned, lerp(w.pre, w.grasp, u), q, track).converged()) return std::nullopt;
+      for (std::size_t i = 0; i < nf; ++i) fingers[i] = w.wide[i] + u * (w.preshape[i] - w.wide[i]);
+      approach.push_back(full(q, fingers));
+    }
+    // The hand may come to rest on the support at the end of the approach.
+    const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
+                               w.levers, w.max_step};
+    for (std::size_t k = 0; k + 1 < approach.size(); ++k) {
+      const bool last = k + 2 == approach.size();
+      if (!(last ? resting : on_way).clear(approach[k], approach[k + 1])) return std::nullopt;
+    }
+  }
+
+  // The transport, over the arm and trunk: checked with the fingers at
+  // their posture now, half open and wide, since they open on the way.
+  const Eigen::Index nt = static_cast<Eigen::Index>(na + ns);
+  JointSpaceQuery transport;
+  transport.start = full(w.now.q, w.current).head(nt);
+  transport.goal = approach.front().head(nt);
+  transport.lower.resize(nt);
+  transport.upper.resize(nt);
+  for (Eigen::Index k = 0; k < nt; ++k) {
+    const DofId d = k < static_cast<Eigen::Index>(na) ? arm[k] : w.spine[k - na];
+    transport.lower[k] = w.body.dof_min(d);
+    transport.upper[k] = w.body.dof_max(d);
+  }
+  transport.levers = w.levers.head(nt);
+  transport.max_step = w.max_step;
+  transport.seed = w.seed;
+  std::vector<double> blend(nf);
+  transport.valid = [&](const Eigen::VectorXd& t) {
+    Eigen::VectorXd x(n);
+    x.head(nt) = t;
+    for (double b : {0.0, 0.5, 1.0}) {
+      for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
+      if (!clear_on_way(x)) return false;
+    }
+    return true;
+  };
+  const JointSpacePath way = plan_joint_path(transport);
+  if (!way.found()) return std::nullopt;
+  w.planned = !way.direct;
+
+  // The whole path; each segment's length is the hand's travel (and a
+  // centimetre per radian of turn), so that the progress moves the hand
+  // with a bell-shaped speed.
+  std::vector<double> lengths;
+  std::vector<Eigen::Isometry3d> hand;
+  for (const Eigen::VectorXd& t : way.waypoints) {
+    Eigen::VectorXd x(n);
+    x.head(nt) = t;
+    hand.push_back(w.ik.tool_pose(w.leaned, posed(x)));
+  }
+  for (std::size_t k = 1; k < approach.size(); ++k) hand.push_back(w.ik.tool_pose(w.leaned, posed(approach[k])));
+  // The trunk's lean moves the shoulder too: the poses above are for the
+  // leaned trunk, close enough for sharing out the time.
+  for (std::size_t k = 1; k < hand.size(); ++k) {
+    const PoseError e = pose_error(hand[k - 1], hand[k]);
+    lengths.push_back(e.position + 0.01 * e.orientation);
+  }
+  double transport_length = 0.0;
+  for (std::size_t k = 0; k + 1 < way.waypoints.size(); ++k) transport_length += lengths[k];
+  std::vector<Eigen::VectorXd> waypoints;
+  double travelled = 0.0;
+  for (std::size_t k = 0; k < way.waypoints.size(); ++k) {
+    if (k > 0) travelled += lengths[k - 1];
+    const double b = transport_length > 0.0 ? std::min(1.0, travelled / (0.75 * transport_length)) : 1.0;
+    Eigen::VectorXd x(n);
+    x.head(nt) = way.waypoints[k];
+    for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
+    waypoints.push_back(std::move(x));
+  }
+  // Fingers wide by three quarters of the transport: a waypoint there on a
+  // straight transport, so the fingers' own path is the one checked.
+  if (way.waypoints.size() == 2 && transport_length > 0.0) {
+    Eigen::VectorXd x(n);
+    x.head(nt) = way.waypoints[0] + 0.75 * (way.waypoints[1] - way.waypoints[0]);
+    for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.wide[i];
+    waypoints.insert(waypoints.begin() + 1, std::move(x));
+    lengths.insert(lengths.begin() + 1, 0.25 * lengths[0]);
+    lengths[0] *= 0.75;
+  }
+  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
+    if (!on_way.clear(waypoints[k], waypoints[k + 1])) return std::nullopt;
+  for (std::size_t k = 1; k < approach.size(); ++k) waypoints.push_back(approach[k]);
+  return JointPath(std::move(waypoints), lengths);
+}
+
 }  // namespace
 
 std::string ReachPlan::describe() const {
   std::string d = target.describe();
-  if (lift > 0) d += ", via a point raised " + std::to_string(static_cast<int>(lift * 100)) + " cm";
+  if (planned) d += ", round what was in the way (motion planner)";
   if (lean > 0) d += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
   if (thumb_variant > 0) d += ", thumb placement " + std::to_string(thumb_variant);
   if (opening > 0) d += ", pre-shape opened " + std::to_string(static_cast<int>(opening * 100)) + "% towards wide";
@@ -136,7 +328,7 @@ std::string ReachPlan::describe() const {
 }
 
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance) {
+                     const GraspType& type, double approach_distance, bool may_lean) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
@@ -156,7 +348,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       variants.push_back({v, opening, hand_postures(body, side, type, v, opening)});
     }
   std::vector<double> current;
-  for (DofId d : detail::finger_dofs(hand)) current.push_back(now.q[d]);
+  const std::vector<DofId> finger_dofs = detail::finger_dofs(hand);
+  for (DofId d : finger_dofs) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
   IkOptions start;
   start.max_attempts = 3;
@@ -176,6 +369,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // the hand clear of the scene, and a path to them that stays clear;
   // upright first, then leaning forward a little, as people do over a counter.
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  const Eigen::VectorXd levers = sensor_levers(body, now, *hand.arm, spine, finger_dofs.size());
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
@@ -194,6 +388,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The candidate poses depend on the part, not on the lean: made once.
   const std::vector<GraspTarget> poses = grasp_candidates(body, now, side, object, part, type);
   assert(std::is_sorted(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; }));
+  const int leans = may_lean ? 5 : 1;
   for (int l = 0; l < 5; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
@@ -202,6 +397,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     leaned_states.push_back(std::move(state));
   }
   std::array<std::size_t, 5> cursor{};
+  for (int l = leans; l < 5; ++l) cursor[l] = poses.size();  // leans not to be tried
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
@@ -263,6 +459,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       struct Attempt {
         int variant = -1;
         bool part_in_way = false, reached = true;
+        double support_depth = 0.0;  // the least any variant sank into a support, when that alone blocked it
         Eigen::VectorXd q;
       };
       auto attempt_at = [&](double standoff) {
@@ -282,6 +479,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
             const Variant& v = variants[o * thumbs + t];
             const auto b = check.blocker(a.q, v.postures.preshape);
             part_in_way_here = part_in_way_here || b == ClearanceCheck::Blocker::Target;
+            if (b == ClearanceCheck::Blocker::Support &&
+                (a.support_depth == 0.0 || check.support_depth() < a.support_depth))
+              a.support_depth = check.support_depth();
             if (b != ClearanceCheck::Blocker::None) continue;
             clear_somewhere = true;
             if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) a.variant = o * thumbs + t;
@@ -292,6 +492,18 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         return a;
       };
       Attempt found = attempt_at(0.0);
+      // A hand that sinks only into the support (the fingers below a glass's
+      // middle meet the table) rises until it rests on it within the
+      // tolerance, as a person's little finger slides up the glass; at most
+      // kMaxRise, and only as far as the arm follows.
+      for (double risen = 0.0; found.variant < 0 && !found.part_in_way && found.support_depth > 0.0;) {
+        const double rise = found.support_depth - 0.5 * ctx.world.tolerance() + 2e-4;
+        if (risen + rise > kMaxRise) break;
+        risen += rise;
+        c.world_from_tool.translation().y() += rise;
+        if (!ik.solve(state, c.world_from_tool, q, start).converged()) break;
+        found = attempt_at(0.0);
+      }
       double standoff = 0.0;
       if (found.variant < 0 && found.part_in_way) {
         // Paper 001 §4.3: the hand's posture at the centre meets the part, so
@@ -342,73 +554,24 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         continue;
       }
       ++blocked_path;
-      // The way there, sampled as it will run: the trunk leans along with
-      // the hand's progress (both follow the same minimum-jerk profile), the
-      // fingers go from their current posture to wide, then to the pre-shape
-      // on the approach. Raise a via point above the pre-grasp pose until the
-      // open hand passes clear of everything. A sample the arm cannot follow
-      // fails too: the hand would leave the path there.
-      const Eigen::Isometry3d from = ik.tool_pose(now, now.q);
-      for (double lift : {0.0, 0.06, 0.12, 0.2}) {
-        std::vector<Eigen::Isometry3d> way;
-        if (lift > 0.0) {
-          Eigen::Isometry3d via = lerp(from, pre, 0.6);
-          via.translation().y() = std::max(via.translation().y(), pre.translation().y()) + lift;
-          way.push_back(via);
-        }
-        way.push_back(pre);
-        way.push_back(c.world_from_tool);
-        double total = 0.0;
-        Eigen::Isometry3d last = from;
-        for (const Eigen::Isometry3d& w : way) {
-          const PoseError e = pose_error(last, w);
-          total += e.position + 0.01 * e.orientation;
-          last = w;
-        }
-        Eigen::VectorXd qs = now.q;
-        BodyState base = now;
-        bool ok = true;
-        double done = 0.0;
-        last = from;
-        for (std::size_t leg = 0; leg < way.size() && ok; ++leg) {
-          const PoseError e = pose_error(last, way[leg]);
-          const double length = e.position + 0.01 * e.orientation;
-          const bool approach = leg + 1 == way.size();
-          const int samples = approach ? 6 : 24;
-          for (int k = 1; k <= samples && ok; ++k) {
-            const double f = total > 0.0 ? (done + length * k / samples) / total : 1.0;
-            for (DofId d : spine) base.q[d] = now.q[d] + f * (state.q[d] - now.q[d]);
-            forward_kinematics(body, base);
-            for (DofId d : spine) qs[d] = base.q[d];
-            const IkResult r = ik.solve(base, lerp(last, way[leg], double(k) / samples), qs, track);
-            if (!r.converged()) {
-              ok = false;
-            } else if (approach) {
-              std::vector<double> fingers(wide.size());
-              for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = wide[i] + double(k) / samples * (preshape[i] - wide[i]);
-              ok = check.clear(qs, fingers, k == samples);
-            } else {
-              // The fingers are somewhere between their current posture and wide.
-              for (double blend : {0.0, 0.35, 0.7, 1.0}) {
-                std::vector<double> fingers(wide.size());
-                for (std::size_t i = 0; i < wide.size(); ++i) fingers[i] = current[i] + blend * (wide[i] - current[i]);
-                ok = ok && check.clear(qs, fingers, false);
-              }
-            }
-          }
-          done += length;
-          last = way[leg];
-        }
-        if (!ok) continue;
-        path = way;
-        plan.target = c;
-        plan.thumb_variant = variants[variant].thumb;
-        plan.opening = variants[variant].opening;
-        plan.lean = lean;
-        plan.lift = lift;
-        --blocked_path;
-        break;
-      }
+      // The way there, in joint space: the transport to the pre-grasp
+      // posture (straight when clear, else planned round what is in the
+      // way), then the approach along the straight line to the grasp.
+      WayQuery way_query{check,  body, now,     state, ik, spine, finger_dofs, current, wide, preshape, q_pre, pre,
+                         c.world_from_tool, levers, ctx.world.tolerance(), static_cast<std::uint32_t>(1 + i)};
+      std::optional<JointPath> way = plan_way(way_query);
+      if (!way) continue;
+      path = {pre, c.world_from_tool};
+      plan.trajectory = std::move(*way);
+      plan.dofs = hand.arm->dofs;
+      plan.dofs.insert(plan.dofs.end(), spine.begin(), spine.end());
+      plan.dofs.insert(plan.dofs.end(), finger_dofs.begin(), finger_dofs.end());
+      plan.planned = way_query.planned;
+      plan.target = c;
+      plan.thumb_variant = variants[variant].thumb;
+      plan.opening = variants[variant].opening;
+      plan.lean = lean;
+      --blocked_path;
     }
   }
   if (path.empty() && reachable > 0) {

@@ -10,14 +10,19 @@
 #include "prehend/behaviors/behavior.h"
 #include "prehend/behaviors/grasp_frames.h"
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/motor/joint_path.h"
 
 namespace prehend::detail {
 
 struct ReachPlan {
-  std::vector<Eigen::Isometry3d> path;  ///< empty: no plan; else via point (maybe), pre-grasp, grasp pose
+  std::vector<Eigen::Isometry3d> path;  ///< empty: no plan; else the pre-grasp and grasp poses
+  /// The reach in joint space over `dofs` (the arm's, the trunk's, the
+  /// fingers'), from the posture now; checked at every posture it passes.
+  JointPath trajectory;
+  std::vector<DofId> dofs;
+  bool planned = false;  ///< the transport went round something (the motion planner), not straight
   GraspTarget target;
   double lean = 0.0;   ///< trunk flexion (deg), split between vl1 and vt6
-  double lift = 0.0;   ///< m the via point is raised above the pre-grasp pose
   int thumb_variant = 0;
   double opening = 0.0;  ///< how far the pre-shape is opened towards the wide posture (0..1)
   std::string failure;  ///< why there is no plan
@@ -27,6 +32,6 @@ struct ReachPlan {
 };
 
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance);
+                     const GraspType& type, double approach_distance, bool may_lean = true);
 
 }  // namespace prehend::detail

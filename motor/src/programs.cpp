@@ -408,4 +408,26 @@ void HoldProgram::update(const MotorContext&, std::span<double> targets) {
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = values_[k];
 }
 
+// ---------------------------------------------------------------- JointPath
+
+JointPathProgram::JointPathProgram(std::string name, std::vector<DofId> dofs, JointPath path, double duration,
+                                   int priority)
+    : MotorProgram(std::move(name), std::move(dofs), priority), path_(std::move(path)), duration_(std::max(duration, 1e-3)) {
+  if (path_.empty()) throw InputError("motor program '" + this->name() + "': empty joint path");
+  if (static_cast<std::size_t>(path_.waypoints().front().size()) != dofs_.size())
+    throw InputError("motor program '" + this->name() + "': waypoints of " +
+                     std::to_string(path_.waypoints().front().size()) + " values for " + std::to_string(dofs_.size()) +
+                     " DOFs");
+}
+
+void JointPathProgram::start(const MotorContext& ctx) { t0_ = ctx.time; }
+
+void JointPathProgram::update(const MotorContext& ctx, std::span<double> targets) {
+  const double tau = (ctx.time + ctx.dt - t0_) / duration_;
+  progress_ = min_jerk(tau);
+  path_.at(progress_, values_);
+  for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = values_[static_cast<Eigen::Index>(k)];
+  if (tau >= 1.0 - 1e-9) finish();
+}
+
 }  // namespace prehend

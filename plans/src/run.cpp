@@ -1,6 +1,7 @@
 #include "prehend/plans/run.h"
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 
 #include "prehend/behaviors/behaviors.h"
@@ -19,7 +20,7 @@ std::unique_ptr<Behavior> make_behavior(const PlanNode& n) {
   if (e == "reach") {
     return std::make_unique<ReachBehavior>(ReachBehavior::Params{n.param("object").text, n.param("part").text,
                                                                  side_of(n), n.param("type").text, d("duration"),
-                                                                 d("approach")});
+                                                                 d("approach"), n.params.count("bimanual") > 0});
   }
   if (e == "grasp")
     return std::make_unique<GraspBehavior>(GraspBehavior::Params{n.param("object").text, n.param("part").text, side_of(n),
@@ -121,6 +122,21 @@ class Executor {
     }
   }
 
+  // Something went deeper than the tolerance: the behaviours running now
+  // (the ones that drove it there) fail with `outcome`, and the plan ends.
+  bool fail_running(RunNode& n, BehaviorContext& ctx, const Outcome& outcome) {
+    bool any = false;
+    for (RunNode& c : n.children) any = fail_running(c, ctx, outcome) || any;
+    if (n.status != BehaviorStatus::Running) return any;
+    if (n.behavior) {
+      n.behavior->halt(ctx, outcome.reason);
+      finish(n, ctx, outcome);
+      return true;
+    }
+    finish(n, ctx, any ? outcome : Outcome{OutcomeKind::Stopped, outcome.reason});
+    return any;
+  }
+
   // Time limit or a failed sibling: everything still running stops.
   void halt(RunNode& n, BehaviorContext& ctx, const std::string& reason) {
     for (RunNode& c : n.children) halt(c, ctx, reason);
@@ -159,6 +175,33 @@ class Executor {
 };
 
 using Clock = std::chrono::steady_clock;
+
+// The worst breach of the contact tolerance in the last pass: a sensor or a
+// held object deeper than t in anything ("right hand's r_fingertip_2 5.2 mm
+// into 'counter' at 7.20 s"), or empty. A run with one is not a success
+// (paper 002 §4.3: reaches but collides).
+std::string deepest_breach(const CollisionWorld& world, double time) {
+  double deepest = world.tolerance();
+  std::string what, into;
+  for (const SensorContact& c : world.contacts())
+    if (c.state == ContactState::Collide && c.depth > deepest) {
+      deepest = c.depth;
+      const SensorDef& s = world.sensor(c.sensor);
+      what = std::string(s.side == 'l' ? "left" : "right") + " hand's " + s.name;
+      into = world.object_name(c.object);
+    }
+  for (const ObjectContact& c : world.object_contacts())
+    if (c.state == ContactState::Collide && c.depth > deepest) {
+      deepest = c.depth;
+      what = "held '" + world.object_name(c.held) + "'";
+      into = world.object_name(c.other);
+    }
+  if (what.empty()) return {};
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s %.1f mm into '%s' at %.2f s (tolerance %.1f mm)", what.c_str(), deepest * 1e3,
+                into.c_str(), time, world.tolerance() * 1e3);
+  return buf;
+}
 
 }  // namespace
 
@@ -238,6 +281,12 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
     // 7. Record.
     record(t + plan.dt);
     lap(result.profile.record, t0);
+    // Nothing may go deeper than the tolerance: the behaviour that drove it fails.
+    if (const std::string breach = deepest_breach(world, t + plan.dt); !breach.empty()) {
+      ++tick;
+      executor.fail_running(executor.root(), ctx, Outcome{OutcomeKind::Collides, breach});
+      break;
+    }
   }
   result.profile.ticks = tick;
   result.simulated_time = tick * plan.dt;

@@ -7,7 +7,9 @@
 //    every tick;
 //  - CloseFingerProgram: one finger along its closing path until its
 //    segments touch, never deeper than the contact tolerance;
-//  - HoldProgram: DOFs kept where they were when it started.
+//  - HoldProgram: DOFs kept where they were when it started;
+//  - JointPathProgram: DOFs along a planned joint-space path, one
+//    minimum-jerk progress over it.
 
 #include <Eigen/Geometry>
 
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "prehend/engine/arm_ik.h"
+#include "prehend/motor/joint_path.h"
 #include "prehend/motor/motor_program.h"
 
 namespace prehend {
@@ -221,6 +224,28 @@ class HoldProgram : public MotorProgram {
 
  private:
   std::vector<double> values_;
+};
+
+/// Takes `dofs` along `path` (one value per DOF in each waypoint) in
+/// `duration`, the progress a minimum-jerk profile (Flash & Hogan 1985). The
+/// path was checked by its planner at the postures it will pass (the reach
+/// planner, motion_planner.h); the program only follows it, so nothing is
+/// solved per tick and no joint can jump. Starts from the path's first
+/// waypoint, which should be the posture at start.
+class JointPathProgram : public MotorProgram {
+ public:
+  JointPathProgram(std::string name, std::vector<DofId> dofs, JointPath path, double duration,
+                   int priority = priority::kMove);
+  void start(const MotorContext& ctx) override;
+  void update(const MotorContext& ctx, std::span<double> targets) override;
+  double progress() const { return progress_; }
+
+ private:
+  JointPath path_;
+  double duration_;
+  double t0_ = 0.0;
+  double progress_ = 0.0;
+  Eigen::VectorXd values_;
 };
 
 }  // namespace prehend

@@ -1,0 +1,166 @@
+#include "motion_planner.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace prehend::detail {
+
+int SegmentCheck::steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  const double travel = (b - a).cwiseAbs().dot(levers);
+  return std::max(1, static_cast<int>(std::ceil(travel / max_step)));
+}
+
+bool SegmentCheck::clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks) const {
+  const int n = steps(a, b);
+  for (int k = 0; k <= n; ++k) {
+    if (checks) ++*checks;
+    if (!valid(a + (double(k) / n) * (b - a))) return false;
+  }
+  return true;
+}
+
+namespace {
+
+Eigen::VectorXd to_vector(const ob::State* s, int n) {
+  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = r->values[i];
+  return v;
+}
+
+// OMPL's RNGs take their seeds from one process-wide sequence; these
+// subclasses seed theirs here, so that a plan gives the same path however
+// many were planned before it in the process.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) { rng_.setLocalSeed(seed); }
+};
+
+class SeededRrtConnect : public og::RRTConnect {
+ public:
+  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+    setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : PathSimplifier(si) { rng_.setLocalSeed(seed); }
+};
+
+// Motions are checked at a fixed joint resolution, the same as the direct way.
+class ResolutionValidator : public ob::MotionValidator {
+ public:
+  ResolutionValidator(const ob::SpaceInformationPtr& si, const JointSpaceQuery& q, const SegmentCheck& segment, int& checks)
+      : MotionValidator(si), query_(q), segment_(segment), checks_(checks) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const int n = static_cast<int>(query_.start.size());
+    const bool ok = segment_.clear(to_vector(s1, n), to_vector(s2, n), &checks_);
+    if (ok) ++valid_;
+    else ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const int n = static_cast<int>(query_.start.size());
+    const Eigen::VectorXd a = to_vector(s1, n), b = to_vector(s2, n);
+    const int steps = segment_.steps(a, b);
+    for (int k = 1; k <= steps; ++k) {
+      ++checks_;
+      if (!query_.valid(a + (double(k) / steps) * (b - a))) {
+        last_valid.second = double(k - 1) / steps;
+        if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+        ++invalid_;
+        return false;
+      }
+    }
+    ++valid_;
+    return true;
+  }
+
+ private:
+  const JointSpaceQuery& query_;
+  const SegmentCheck& segment_;
+  int& checks_;
+};
+
+}  // namespace
+
+JointSpacePath plan_joint_path(const JointSpaceQuery& query) {
+  JointSpacePath out;
+  if (!query.valid(query.start) || !query.valid(query.goal)) return out;
+  const SegmentCheck segment{query.valid, query.levers, query.max_step};
+  if (segment.clear(query.start, query.goal, &out.checks)) {
+    out.waypoints = {query.start, query.goal};
+    out.direct = true;
+    return out;
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const unsigned n = static_cast<unsigned>(query.start.size());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (unsigned i = 0; i < n; ++i) {
+    bounds.setLow(i, std::min(query.lower[i], std::min(query.start[i], query.goal[i])));
+    bounds.setHigh(i, std::max(query.upper[i], std::max(query.start[i], query.goal[i])));
+  }
+  space->setBounds(bounds);
+  const std::uint32_t seed = query.seed;
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&](const ob::State* s) {
+    ++out.checks;
+    return query.valid(to_vector(s, static_cast<int>(n)));
+  });
+  si->setMotionValidator(std::make_shared<ResolutionValidator>(si, query, segment, out.checks));
+  si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (unsigned i = 0; i < n; ++i) {
+    start[i] = query.start[i];
+    goal[i] = query.goal[i];
+  }
+  auto problem = std::make_shared<ob::ProblemDefinition>(si);
+  problem->setStartAndGoalStates(start, goal);
+  auto planner = std::make_shared<SeededRrtConnect>(si, seed);
+  // Steps of about 0.3 rad in joint space: a few tens of centimetres of hand travel.
+  planner->setRange(0.3 * std::sqrt(double(n)));
+  planner->setProblemDefinition(problem);
+  planner->setup();
+  int iterations = 0;
+  const ob::PlannerTerminationCondition budget([&] { return ++iterations > query.max_iterations; });
+  if (planner->solve(budget) != ob::PlannerStatus::EXACT_SOLUTION) return out;
+  og::PathGeometric path = *problem->getSolutionPath()->as<og::PathGeometric>();
+
+  // Shorter and smoother, each change checked as the plan was.
+  SeededSimplifier simplify(si, seed);
+  simplify.reduceVertices(path, 0, 0, 0.33);
+  simplify.shortcutPath(path, 0, 0, 0.33, 0.005);
+  simplify.smoothBSpline(path, 3);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.waypoints.push_back(to_vector(path.getState(i), static_cast<int>(n)));
+  out.waypoints.front() = query.start;
+  out.waypoints.back() = query.goal;
+  // The smoothing checks its own changes; the whole path is checked once
+  // more, as the program will follow it.
+  for (std::size_t i = 0; i + 1 < out.waypoints.size(); ++i)
+    if (!segment.clear(out.waypoints[i], out.waypoints[i + 1], &out.checks)) {
+      out.waypoints.clear();
+      return out;
+    }
+  return out;
+}
+
+}  // namespace prehend::detail

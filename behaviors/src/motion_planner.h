@@ -1,0 +1,55 @@
+#pragma once
+// Collision-free motion in joint space (internal to behaviors/): the straight
+// way when it is clear, else OMPL's RRT-Connect (Kuffner & LaValle 2000), the
+// planner MoveIt uses by default, then shortcut and B-spline smoothed by
+// OMPL's PathSimplifier. Deterministic: every random number comes from
+// generators seeded here, the nearest-neighbour search is linear and the
+// budget is a count of samples, not a time (docs/motion-planning.md).
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace prehend::detail {
+
+struct JointSpaceQuery {
+  Eigen::VectorXd start, goal;  ///< one value per planned DOF (rad)
+  Eigen::VectorXd lower, upper;  ///< the DOFs' limits
+  /// Whether a posture (one value per planned DOF) is clear of the scene.
+  std::function<bool(const Eigen::VectorXd&)> valid;
+  /// m per rad of each DOF: the farthest any checked point (a hand sensor)
+  /// is from its axis, so that |Δq|·levers bounds how far any of them moves.
+  Eigen::VectorXd levers;
+  double max_step = 0.002;  ///< m: the farthest any checked point moves between two checked postures
+  int max_iterations = 1500;  ///< the planner's budget (RRT-Connect iterations)
+  std::uint32_t seed = 1;
+};
+
+struct JointSpacePath {
+  std::vector<Eigen::VectorXd> waypoints;  ///< start first, goal last; empty when none was found
+  bool direct = false;                     ///< the straight way was clear
+  int checks = 0;                          ///< postures checked
+  bool found() const { return !waypoints.empty(); }
+};
+
+/// How a straight segment in joint space is checked: at postures so close
+/// that no checked point moves more than `max_step` between two of them
+/// (|Δq|·levers bounds that move), so that a sensor clear at both ends of
+/// a step cannot be deeper than half of it in between.
+struct SegmentCheck {
+  std::function<bool(const Eigen::VectorXd&)> valid;
+  Eigen::VectorXd levers;
+  double max_step;
+  /// Steps of the segment a → b.
+  int steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  /// Whether every posture on a → b is valid, the ends included.
+  bool clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks = nullptr) const;
+};
+
+/// A clear path from query.start to query.goal, or none.
+JointSpacePath plan_joint_path(const JointSpaceQuery& query);
+
+}  // namespace prehend::detail

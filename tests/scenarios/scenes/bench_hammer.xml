@@ -1,0 +1,29 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Workbench (0.90 m, front edge z = 0.17 m); Bob (1.80 m) at the origin. A hammer
+  lies fully on the bench, handle towards him (z 0.20-0.50 m, head far), and a
+  tennis racket lies flat on his left with its handle towards him.
+-->
+<scene version="1" name="bench_hammer" tolerance="2mm">
+  <!-- workbench: the library table, top 90 cm high (scaled in height), 1.2 m x 0.8 m, front edge at z = 0.17 m -->
+  <object name="table" mass="25kg" friction="0.6" support="true">
+    <pose position="0 0 0.57"/>
+    <mesh file="../../../assets/objects/table.obj" scale="1 1.2 1"/>
+    <part name="top"><pose position="0 0.8760 0"/><box size="1.2 0.0480 0.8"/></part>
+  </object>
+  <object name="hammer" mass="0.6kg" friction="0.6">
+    <pose position="-0.16 0.9 0.35" rotation="0 -90 0"/>
+    <mesh file="../../../assets/objects/hammer.glb"/>
+    <part name="handle"><pose position="0 15mm 0" rotation="0 0 90"/><cylinder radius="15mm" height="300mm"/></part>
+    <part name="head"><pose position="162.5mm 50mm 0"/><box size="25mm 100mm 25mm"/></part>
+  </object>
+  <object name="racket" mass="300g" friction="0.7">
+    <pose position="0.22 0.9 0.20"/>
+    <mesh file="../../../assets/objects/racket.obj"/>
+    <part name="handle"><pose position="0 13.86mm 95mm" rotation="90 0 0"/><cylinder radius="13.8mm" height="190mm"/></part>
+    <part name="frame"><pose position="0 13.86mm 525mm"/><box size="250mm 22mm 320mm"/></part>
+  </object>
+  <human name="bob" stature="1.8m">
+    <pose position="0 0 0" facing="0"/>
+  </human>
+</scene>

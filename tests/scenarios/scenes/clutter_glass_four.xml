@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Kitchen counter (0.90 m), Alice 1.75 m. A glass 40 cm ahead ringed by four
+  neighbours about 5 cm away: a bottle left, a can right, a mug behind and a
+  salt shaker at its front left. The front right stays open.
+-->
+<scene version="1" name="clutter_glass_four" tolerance="2mm">
+  <!-- kitchen counter (library mesh), top 90 cm high, 1.5 m wide, 0.6 m deep -->
+  <object name="counter" mass="80kg" friction="0.6" support="true">
+    <pose position="0 0 0.5"/>
+    <mesh file="../../../assets/objects/counter.obj"/>
+    <part name="top"><pose position="0 0.8800 0"/><box size="1.5 0.0400 0.6"/></part>
+  </object>
+  <object name="glass" mass="250g" friction="0.5">
+    <pose position="-0.15 0.9 0.4"/>
+    <mesh file="../../../assets/objects/glass.obj"/>
+    <part name="body"><pose position="0 60mm 0"/><cylinder radius="33.5mm" height="120mm"/></part>
+  </object>
+  <object name="bottle" mass="1kg" friction="0.5">
+    <pose position="-0.029 0.9 0.4"/>
+    <mesh file="../../../assets/objects/bottle.stl"/>
+    <part name="body"><pose position="0 100mm 0"/><cylinder radius="35mm" height="200mm"/></part>
+    <part name="neck"><pose position="0 262mm 0"/><cylinder radius="13mm" height="40mm"/></part>
+  </object>
+  <object name="can" mass="0.35kg" friction="0.5">
+    <pose position="-0.269 0.961 0.4"/>
+    <cylinder radius="33mm" height="122mm"/>
+  </object>
+  <object name="mug" mass="0.35kg" friction="0.6">
+    <pose position="-0.15 0.9 0.537"/>
+    <mesh file="../../../assets/objects/mug.obj"/>
+    <part name="body"><pose position="0 47.5mm 0"/><cylinder radius="41mm" height="95mm"/></part>
+    <part name="handle"><pose position="61.5mm 50mm 0"/><box size="41mm 72mm 12mm"/></part>
+  </object>
+  <!-- salt shaker -->
+  <object name="shaker" mass="0.1kg" friction="0.5">
+    <pose position="-0.075 0.945 0.325"/>
+    <cylinder radius="20mm" height="90mm"/>
+  </object>
+  <human name="alice" stature="1.75m">
+    <pose position="0 0 0" facing="0"/>
+  </human>
+</scene>
