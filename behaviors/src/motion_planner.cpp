@@ -18,9 +18,25 @@ namespace og = ompl::geometric;
 
 namespace prehend::detail {
 
+double SegmentCheck::travel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  if (groups.empty()) return (b - a).cwiseAbs().dot(levers);
+  double shared = 0.0;
+  std::vector<double> own;
+  for (Eigen::Index k = 0; k < a.size(); ++k) {
+    const double t = std::abs(b[k] - a[k]) * levers[k];
+    const int g = groups[static_cast<std::size_t>(k)];
+    if (g < 0) {
+      shared += t;
+    } else {
+      if (own.size() <= static_cast<std::size_t>(g)) own.resize(static_cast<std::size_t>(g) + 1, 0.0);
+      own[static_cast<std::size_t>(g)] += t;
+    }
+  }
+  return shared + (own.empty() ? 0.0 : *std::max_element(own.begin(), own.end()));
+}
+
 int SegmentCheck::steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-  const double travel = (b - a).cwiseAbs().dot(levers);
-  return std::max(1, static_cast<int>(std::ceil(travel / max_step)));
+  return std::max(1, static_cast<int>(std::ceil(travel(a, b) / max_step)));
 }
 
 bool SegmentCheck::clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks) const {
@@ -102,7 +118,8 @@ class ResolutionValidator : public ob::MotionValidator {
 JointSpacePath plan_joint_path(const JointSpaceQuery& query) {
   JointSpacePath out;
   if (!query.valid(query.start) || !query.valid(query.goal)) return out;
-  const SegmentCheck segment{query.valid, query.levers, query.max_step};
+  const SegmentCheck segment{query.valid, query.levers, query.groups, query.max_step};
+  const SegmentCheck search{query.valid, query.levers, query.groups, std::max(query.search_step, query.max_step)};
   if (segment.clear(query.start, query.goal, &out.checks)) {
     out.waypoints = {query.start, query.goal};
     out.direct = true;
@@ -125,7 +142,7 @@ JointSpacePath plan_joint_path(const JointSpaceQuery& query) {
     ++out.checks;
     return query.valid(to_vector(s, static_cast<int>(n)));
   });
-  si->setMotionValidator(std::make_shared<ResolutionValidator>(si, query, segment, out.checks));
+  si->setMotionValidator(std::make_shared<ResolutionValidator>(si, query, search, out.checks));
   si->setup();
 
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);

@@ -23,7 +23,14 @@ struct JointSpaceQuery {
   /// m per rad of each DOF: the farthest any checked point (a hand sensor)
   /// is from its axis, so that |Δq|·levers bounds how far any of them moves.
   Eigen::VectorXd levers;
+  /// Per DOF: -1 when it moves every checked point (the arm), else the
+  /// group of points it alone moves (a finger): DOFs of different groups
+  /// move different points, so their travels do not add. Empty: all -1.
+  std::vector<int> groups;
   double max_step = 0.002;  ///< m: the farthest any checked point moves between two checked postures
+  /// m: the same while the planner searches; the path it finds is then
+  /// checked at max_step (a coarser search is several times faster).
+  double search_step = 0.008;
   int max_iterations = 1500;  ///< the planner's budget (RRT-Connect iterations)
   std::uint32_t seed = 1;
 };
@@ -42,7 +49,10 @@ struct JointSpacePath {
 struct SegmentCheck {
   std::function<bool(const Eigen::VectorXd&)> valid;
   Eigen::VectorXd levers;
+  std::vector<int> groups;  ///< as JointSpaceQuery::groups
   double max_step;
+  /// A bound on how far any checked point moves from a to b (m).
+  double travel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// Steps of the segment a → b.
   int steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// Whether every posture on a → b is valid, the ends included.

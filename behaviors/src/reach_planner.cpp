@@ -46,10 +46,7 @@ class ClearanceCheck {
   /// below a glass's middle meet the table: support_depth() says how deep),
   /// or something else.
   Blocker blocker(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
-    scratch_.q = q;
-    for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
-    ctx_.actor.body->constrain(scratch_.q);
-    forward_kinematics(*ctx_.actor.body, scratch_);
+    pose(q, finger_values);
     ctx_.world.query(sensors_, scratch_, contacts_);
     bool target = false;
     support_depth_ = 0.0;
@@ -70,6 +67,25 @@ class ClearanceCheck {
   /// How deep the hand was in a support at the last blocker() (m).
   double support_depth() const { return support_depth_; }
 
+  /// Poses the scratch body: the arm's subtree alone when nothing outside
+  /// it changed since the last call (most checks of a path), else all.
+  void pose(const Eigen::VectorXd& q, const std::vector<double>& finger_values) {
+    const Body& body = *ctx_.actor.body;
+    const JointId root = hand_.arm->joints.front();
+    // The subtree's joints are consecutive, and so are their DOFs.
+    const Eigen::Index begin = body.first_dof(root);
+    const Eigen::Index end = body.subtree_end(root) < body.joint_count() ? body.first_dof(body.subtree_end(root))
+                                                                         : body.dof_count();
+    const bool outside_same = last_q_.size() == q.size() && last_q_.head(begin) == q.head(begin) &&
+                              last_q_.tail(q.size() - end) == q.tail(q.size() - end);
+    last_q_ = q;
+    scratch_.q = q;
+    for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = finger_values[k];
+    body.constrain(scratch_.q);
+    if (outside_same) update_subtree(body, root, scratch_);
+    else forward_kinematics(body, scratch_);
+  }
+
   /// Closes each of the type's active fingers alone from `preshape` towards
   /// `closed` along a straight path in joint space, as the grasp will (paper
   /// 002 §3.3, simplified): true when they meet the target before anything
@@ -79,6 +95,7 @@ class ClearanceCheck {
   /// fingers holds, but is not the grasp to plan for).
   bool closes_on_target(const Eigen::VectorXd& q, const std::vector<double>& preshape,
                         const std::vector<double>& closed, const GraspType& type) {
+    last_q_.resize(0);  // the scratch body is posed anew here
     scratch_.q = q;
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = preshape[k];
     int reached_fingers = 0, other_fingers = 0;
@@ -132,6 +149,7 @@ class ClearanceCheck {
   std::vector<DofId> fingers_;
   std::vector<SensorContact> contacts_;
   double support_depth_ = 0.0;
+  Eigen::VectorXd last_q_;  // what pose() was last given
 };
 
 Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
@@ -156,12 +174,15 @@ struct WayQuery {
   const Eigen::VectorXd& q_pre;
   const Eigen::Isometry3d& pre, &grasp;
   const Eigen::VectorXd& levers;  ///< per DOF of the path: how far a hand sensor may be from its axis (m)
+  const std::vector<int>& groups;  ///< per DOF of the path: -1 arm and trunk, else its finger (SegmentCheck)
   double max_step;                ///< m a sensor may move between two checked postures
   std::uint32_t seed;
-  bool planned = false;  ///< out: the transport needed the motion planner
+  bool use_planner = false;  ///< whether the motion planner may be asked when the cheap ways are blocked
+  bool planned = false;      ///< out: the transport needed the motion planner
 };
 
 constexpr int kApproachSamples = 8;
+constexpr std::size_t kPlannerCandidates = 6;  // candidates the motion planner is tried on
 
 // For each DOF of a reach's path (the arm's, the trunk's, the fingers'), a
 // bound on how far any of the hand's sensors is from its axis, whatever the
@@ -185,7 +206,8 @@ Eigen::VectorXd sensor_levers(const Body& body, const BodyState& now, const Chai
   const Eigen::Vector3d shoulder = now.world_from_joint[arm.joints.front()].translation();
   for (DofId d : spine)
     levers[i++] = (shoulder - now.world_from_joint[body.dof_joint(d)].translation()).norm() + beyond + hand + 0.05;
-  for (std::size_t k = 0; k < finger_count; ++k) levers[i++] = hand;
+  // A finger's DOFs move only its own sensors, at most a finger's length away.
+  for (std::size_t k = 0; k < finger_count; ++k) levers[i++] = 0.65 * body.measurements().hand_length;
   return levers;
 }
 
@@ -217,7 +239,7 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // On the way nothing is touched; at the end of the approach the hand may
   // rest on the support.
   auto clear_on_way = [&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, false); };
-  const SegmentCheck on_way{clear_on_way, w.levers, w.max_step};
+  const SegmentCheck on_way{clear_on_way, w.levers, w.groups, w.max_step};
 
   // The approach: IK along the straight line, tracked from the pre-grasp posture.
   std::vector<Eigen::VectorXd> approach{full(w.q_pre, w.wide)};
@@ -234,19 +256,83 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     }
     // The hand may come to rest on the support at the end of the approach.
     const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
-                               w.levers, w.max_step};
+                               w.levers, w.groups, w.max_step};
     for (std::size_t k = 0; k + 1 < approach.size(); ++k) {
       const bool last = k + 2 == approach.size();
       if (!(last ? resting : on_way).clear(approach[k], approach[k + 1])) return std::nullopt;
     }
   }
 
-  // The transport, over the arm and trunk: checked with the fingers at
-  // their posture now, half open and wide, since they open on the way.
+  // The whole path over a transport (waypoints over the arm and trunk):
+  // the fingers open to wide by three quarters of it, the approach follows.
+  // Each segment's length is the hand's travel (and a centimetre per radian
+  // of turn), so that the progress moves the hand with a bell-shaped speed.
   const Eigen::Index nt = static_cast<Eigen::Index>(na + ns);
+  auto assemble = [&](std::vector<Eigen::VectorXd> transport, std::vector<Eigen::VectorXd>& waypoints,
+                      std::vector<double>& lengths) {
+    if (transport.size() == 2)  // a waypoint at three quarters, where the fingers are wide
+      transport.insert(transport.begin() + 1, transport[0] + 0.75 * (transport[1] - transport[0]));
+    std::vector<Eigen::Isometry3d> hand;
+    for (const Eigen::VectorXd& t : transport) {
+      Eigen::VectorXd x = approach.front();
+      x.head(nt) = t;
+      hand.push_back(w.ik.tool_pose(w.leaned, posed(x)));
+    }
+    for (std::size_t k = 1; k < approach.size(); ++k) hand.push_back(w.ik.tool_pose(w.leaned, posed(approach[k])));
+    // (The poses are for the leaned trunk: close enough for sharing out the time.)
+    lengths.clear();
+    for (std::size_t k = 1; k < hand.size(); ++k) {
+      const PoseError e = pose_error(hand[k - 1], hand[k]);
+      lengths.push_back(e.position + 0.01 * e.orientation);
+    }
+    double total = 0.0, travelled = 0.0;
+    for (std::size_t k = 0; k + 1 < transport.size(); ++k) total += lengths[k];
+    waypoints.clear();
+    for (std::size_t k = 0; k < transport.size(); ++k) {
+      if (k > 0) travelled += lengths[k - 1];
+      const double b = total > 0.0 ? std::min(1.0, travelled / (0.75 * total)) : 1.0;
+      Eigen::VectorXd x(n);
+      x.head(nt) = transport[k];
+      for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
+      waypoints.push_back(std::move(x));
+    }
+    for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
+      if (!on_way.clear(waypoints[k], waypoints[k + 1])) return false;
+    for (std::size_t k = 1; k < approach.size(); ++k) waypoints.push_back(approach[k]);
+    return true;
+  };
+
+  // Straight there when that is clear, or over a via posture raised above
+  // the way (up from the hanging arm over a table's edge: most reaches)...
+  const Eigen::VectorXd from = full(w.now.q, w.current).head(nt), to = approach.front().head(nt);
+  std::vector<Eigen::VectorXd> waypoints;
+  std::vector<double> lengths;
+  if (assemble({from, to}, waypoints, lengths)) return JointPath(std::move(waypoints), lengths);
+  {
+    IkOptions track;
+    track.max_attempts = 1;
+    const Eigen::Isometry3d start_pose = w.ik.tool_pose(w.now, w.now.q);
+    BodyState midway = w.now;
+    for (std::size_t k = 0; k < ns; ++k)
+      midway.q[w.spine[k]] = w.now.q[w.spine[k]] + 0.6 * (w.leaned.q[w.spine[k]] - w.now.q[w.spine[k]]);
+    forward_kinematics(w.body, midway);
+    for (double lift : {0.06, 0.12, 0.2}) {
+      Eigen::Isometry3d via = lerp(start_pose, w.pre, 0.6);
+      via.translation().y() = std::max(via.translation().y(), w.pre.translation().y()) + lift;
+      Eigen::VectorXd q = midway.q;
+      if (!w.ik.solve(midway, via, q, track).converged()) continue;
+      if (assemble({from, full(q, w.current).head(nt), to}, waypoints, lengths))
+        return JointPath(std::move(waypoints), lengths);
+    }
+  }
+
+  if (!w.use_planner) return std::nullopt;
+  // ... else round what is in the way: the transport over the arm and
+  // trunk, each posture checked with the fingers as they are now, half open
+  // and wide, since they open on the way.
   JointSpaceQuery transport;
-  transport.start = full(w.now.q, w.current).head(nt);
-  transport.goal = approach.front().head(nt);
+  transport.start = from;
+  transport.goal = to;
   transport.lower.resize(nt);
   transport.upper.resize(nt);
   for (Eigen::Index k = 0; k < nt; ++k) {
@@ -255,9 +341,9 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     transport.upper[k] = w.body.dof_max(d);
   }
   transport.levers = w.levers.head(nt);
+  transport.groups.assign(static_cast<std::size_t>(nt), -1);
   transport.max_step = w.max_step;
   transport.seed = w.seed;
-  std::vector<double> blend(nf);
   transport.valid = [&](const Eigen::VectorXd& t) {
     Eigen::VectorXd x(n);
     x.head(nt) = t;
@@ -268,51 +354,8 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     return true;
   };
   const JointSpacePath way = plan_joint_path(transport);
-  if (!way.found()) return std::nullopt;
-  w.planned = !way.direct;
-
-  // The whole path; each segment's length is the hand's travel (and a
-  // centimetre per radian of turn), so that the progress moves the hand
-  // with a bell-shaped speed.
-  std::vector<double> lengths;
-  std::vector<Eigen::Isometry3d> hand;
-  for (const Eigen::VectorXd& t : way.waypoints) {
-    Eigen::VectorXd x(n);
-    x.head(nt) = t;
-    hand.push_back(w.ik.tool_pose(w.leaned, posed(x)));
-  }
-  for (std::size_t k = 1; k < approach.size(); ++k) hand.push_back(w.ik.tool_pose(w.leaned, posed(approach[k])));
-  // The trunk's lean moves the shoulder too: the poses above are for the
-  // leaned trunk, close enough for sharing out the time.
-  for (std::size_t k = 1; k < hand.size(); ++k) {
-    const PoseError e = pose_error(hand[k - 1], hand[k]);
-    lengths.push_back(e.position + 0.01 * e.orientation);
-  }
-  double transport_length = 0.0;
-  for (std::size_t k = 0; k + 1 < way.waypoints.size(); ++k) transport_length += lengths[k];
-  std::vector<Eigen::VectorXd> waypoints;
-  double travelled = 0.0;
-  for (std::size_t k = 0; k < way.waypoints.size(); ++k) {
-    if (k > 0) travelled += lengths[k - 1];
-    const double b = transport_length > 0.0 ? std::min(1.0, travelled / (0.75 * transport_length)) : 1.0;
-    Eigen::VectorXd x(n);
-    x.head(nt) = way.waypoints[k];
-    for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
-    waypoints.push_back(std::move(x));
-  }
-  // Fingers wide by three quarters of the transport: a waypoint there on a
-  // straight transport, so the fingers' own path is the one checked.
-  if (way.waypoints.size() == 2 && transport_length > 0.0) {
-    Eigen::VectorXd x(n);
-    x.head(nt) = way.waypoints[0] + 0.75 * (way.waypoints[1] - way.waypoints[0]);
-    for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.wide[i];
-    waypoints.insert(waypoints.begin() + 1, std::move(x));
-    lengths.insert(lengths.begin() + 1, 0.25 * lengths[0]);
-    lengths[0] *= 0.75;
-  }
-  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
-    if (!on_way.clear(waypoints[k], waypoints[k + 1])) return std::nullopt;
-  for (std::size_t k = 1; k < approach.size(); ++k) waypoints.push_back(approach[k]);
+  if (!way.found() || !assemble(way.waypoints, waypoints, lengths)) return std::nullopt;
+  w.planned = true;
   return JointPath(std::move(waypoints), lengths);
 }
 
@@ -370,6 +413,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // upright first, then leaning forward a little, as people do over a counter.
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
   const Eigen::VectorXd levers = sensor_levers(body, now, *hand.arm, spine, finger_dofs.size());
+  std::vector<int> groups(hand.arm->dofs.size() + spine.size(), -1);
+  for (int f = 1; f <= 5; ++f) groups.insert(groups.end(), hand.fingers[f - 1]->dofs.size(), f);
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
@@ -414,6 +459,36 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     return true;
   };
   std::vector<Candidate> tried;  // in the order the first pass met them
+  // A candidate clear at the grasp and pre-grasp poses, and the way to it.
+  struct WayTarget {
+    GraspTarget c;
+    int variant, lean;
+    Eigen::VectorXd q_pre;
+    Eigen::Isometry3d pre;
+    std::uint32_t seed;
+  };
+  std::size_t planner_tries = 0;
+  auto try_way = [&](const WayTarget& d, bool use_planner) {
+    const ArmIk ik(body, *hand.arm, d.c.wrist_from_tool);
+    const HandPostures& postures = variants[d.variant].postures;
+    WayQuery way_query{check, body, now, leaned_states[d.lean], ik, spine, finger_dofs, current, postures.wide,
+                       postures.preshape, d.q_pre, d.pre, d.c.world_from_tool, levers, groups, ctx.world.tolerance(),
+                       d.seed, use_planner};
+    std::optional<JointPath> way = plan_way(way_query);
+    if (!way) return false;
+    path = {d.pre, d.c.world_from_tool};
+    plan.trajectory = std::move(*way);
+    plan.dofs = hand.arm->dofs;
+    plan.dofs.insert(plan.dofs.end(), spine.begin(), spine.end());
+    plan.dofs.insert(plan.dofs.end(), finger_dofs.begin(), finger_dofs.end());
+    plan.planned = way_query.planned;
+    plan.target = d.c;
+    plan.thumb_variant = variants[d.variant].thumb;
+    plan.opening = variants[d.variant].opening;
+    plan.lean = kLeans[d.lean];
+    --blocked_path;
+    return true;
+  };
   for (int pass = 0; pass < 2 && path.empty(); ++pass) {
     for (std::size_t i = 0; path.empty(); ++i) {
       if (pass == 0) {
@@ -429,7 +504,6 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       GraspTarget c = poses[candidate.pose];
       c.cost = candidate.cost;
       const BodyState& state = leaned_states[candidate.lean];
-      const double lean = kLeans[candidate.lean];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, pass == 0 ? first_try : start);
@@ -545,7 +619,6 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         continue;
       }
       const std::vector<double>& wide = variants[variant].postures.wide;
-      const std::vector<double>& preshape = variants[variant].postures.preshape;
       Eigen::Isometry3d pre = c.world_from_tool;
       pre.translation() += -approach_distance * c.approach + Eigen::Vector3d(0, 0.02, 0);
       Eigen::VectorXd q_pre = q;
@@ -555,23 +628,12 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       }
       ++blocked_path;
       // The way there, in joint space: the transport to the pre-grasp
-      // posture (straight when clear, else planned round what is in the
-      // way), then the approach along the straight line to the grasp.
-      WayQuery way_query{check,  body, now,     state, ik, spine, finger_dofs, current, wide, preshape, q_pre, pre,
-                         c.world_from_tool, levers, ctx.world.tolerance(), static_cast<std::uint32_t>(1 + i)};
-      std::optional<JointPath> way = plan_way(way_query);
-      if (!way) continue;
-      path = {pre, c.world_from_tool};
-      plan.trajectory = std::move(*way);
-      plan.dofs = hand.arm->dofs;
-      plan.dofs.insert(plan.dofs.end(), spine.begin(), spine.end());
-      plan.dofs.insert(plan.dofs.end(), finger_dofs.begin(), finger_dofs.end());
-      plan.planned = way_query.planned;
-      plan.target = c;
-      plan.thumb_variant = variants[variant].thumb;
-      plan.opening = variants[variant].opening;
-      plan.lean = lean;
-      --blocked_path;
+      // posture (straight, over a raised via posture, or round what is in
+      // the way with the motion planner, for the most natural candidates
+      // only), then the approach along the straight line to the grasp.
+      const WayTarget d{c, variant, candidate.lean, q_pre, pre, static_cast<std::uint32_t>(1 + i)};
+      if (try_way(d, planner_tries < kPlannerCandidates)) break;
+      ++planner_tries;
     }
   }
   if (path.empty() && reachable > 0) {
