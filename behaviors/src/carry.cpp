@@ -51,6 +51,31 @@ std::unique_ptr<ReachProgram> move_wrist(const BehaviorContext& ctx, const Hand&
   return p;
 }
 
+// Whether the arm can keep the wrist on the carry's straight path while the
+// trunk goes to `to` on the same minimum-jerk progress (sampled as the
+// programs will run, one IK solve a sample from the last).
+bool follows_straightening(const BehaviorContext& ctx, const Hand& hand, const std::vector<DofId>& spine,
+                           const std::vector<double>& to, const Eigen::Vector3d& offset) {
+  const Body& body = *ctx.actor.body;
+  const ArmIk ik(body, *hand.arm);
+  IkOptions track;
+  track.max_attempts = 1;
+  const Eigen::Isometry3d from = wrist_pose(ctx, hand);
+  BodyState s = *ctx.actor.state;
+  Eigen::VectorXd q = s.q;
+  constexpr int kSamples = 12;
+  for (int k = 1; k <= kSamples; ++k) {
+    const double f = min_jerk(double(k) / kSamples);
+    for (std::size_t i = 0; i < spine.size(); ++i) s.q[spine[i]] = ctx.actor.state->q[spine[i]] + f * (to[i] - ctx.actor.state->q[spine[i]]);
+    forward_kinematics(body, s);
+    for (DofId d : spine) q[d] = s.q[d];
+    Eigen::Isometry3d goal = from;
+    goal.translation() += f * offset;
+    if (!ik.solve(s, goal, q, track).converged()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void CarryBehavior::on_start(BehaviorContext& ctx) {
@@ -59,12 +84,13 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   // Carrying a little short of the goal is no failure: within 1.5 cm and 10 deg.
   move_ = run(ctx, move_wrist(ctx, hand, type() + " " + ctx.world.object_name(*hand.held), p_.offset, p_.duration,
                               0.015, 10.0 * detail::kDeg));
-  // Lifting straightens a trunk that leant forward to reach, halfway.
+  // Lifting straightens a trunk that leant forward to reach, halfway, when
+  // the arm can follow that (not when it is at full stretch over a table).
   if (p_.offset.y() > 0.0) {
     std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
     std::vector<double> half;
     for (DofId d : spine) half.push_back(0.5 * ctx.actor.state->q[d]);
-    if (std::abs(half[0]) + std::abs(half[1]) > 1e-6)
+    if (std::abs(half[0]) + std::abs(half[1]) > 1e-6 && follows_straightening(ctx, hand, spine, half, p_.offset))
       run(ctx, MoveJointsProgram::to("straighten", spine, half, p_.duration, priority::kPosture));
   }
 }

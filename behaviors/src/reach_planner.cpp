@@ -118,7 +118,9 @@ class ClearanceCheck {
         ctx_.world.query(finger_sensors, scratch_, contacts_);
         for (const SensorContact& c : contacts_) {
           if (c.object == target_) reached = true;
-          else if (c.state == ContactState::Collide) stopped = true;
+          // Stopped by anything too deep, and by touching a neighbour at
+          // all: a finger on the can beside the glass would drag over it.
+          else if (c.state == ContactState::Collide || !ctx_.scene.objects[c.object].support) stopped = true;
         }
       }
       for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
@@ -137,8 +139,15 @@ class ClearanceCheck {
     // Without the thumb (a hook, a press, a push) the active fingers and, if
     // the type has it, the palm.
     if (!thumb_active) return reached_fingers == other_fingers && (!type.palm || palm || other_fingers > 0);
+    // Relaxed (when no pose closes every finger on the part): a wrap round a
+    // handle lying on the bench, whose fingertips stop on the bench beside
+    // it, holds with the thumb or palm opposing two or more fingers.
+    if (relaxed_) return (thumb || palm) && reached_fingers >= std::min(2, other_fingers);
     return (thumb || palm) && reached_fingers == other_fingers;
   }
+
+  /// Accept wraps that close on fewer than all their fingers (see closes_on_target).
+  void relax(bool relaxed) { relaxed_ = relaxed; }
 
  private:
   BehaviorContext& ctx_;
@@ -150,6 +159,7 @@ class ClearanceCheck {
   std::vector<SensorContact> contacts_;
   double support_depth_ = 0.0;
   Eigen::VectorXd last_q_;  // what pose() was last given
+  bool relaxed_ = false;
 };
 
 Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
@@ -182,6 +192,11 @@ struct WayQuery {
 };
 
 constexpr int kApproachSamples = 8;
+
+// What leaning the trunk by `lean` degrees costs a candidate (in the units of
+// GraspTarget::cost, radians of palm direction): little for the first tens
+// of degrees, as people lean over a counter, then steeply more.
+double lean_cost(double lean) { return 0.006 * lean + 0.0002 * lean * lean; }
 constexpr std::size_t kPlannerCandidates = 6;  // candidates the motion planner is tried on
 
 // For each DOF of a reach's path (the arm's, the trunk's, the fingers'), a
@@ -420,7 +435,10 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
   std::vector<Eigen::Isometry3d> path;
   // Candidates of every lean, most natural first; leaning costs a little.
-  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0};
+  // Up to 60 deg, 30 at each spine joint (within vl1's 45 and vt6's 35):
+  // a person leaning over a low table or to its far side.
+  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+  constexpr int kLeanCount = static_cast<int>(std::size(kLeans));
   std::vector<BodyState> leaned_states;
   // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
   // lean then pose order. The poses come sorted by cost and a lean adds the
@@ -433,22 +451,22 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The candidate poses depend on the part, not on the lean: made once.
   const std::vector<GraspTarget> poses = grasp_candidates(body, now, side, object, part, type);
   assert(std::is_sorted(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; }));
-  const int leans = may_lean ? 5 : 1;
-  for (int l = 0; l < 5; ++l) {
+  const int leans = may_lean ? kLeanCount : 1;
+  for (int l = 0; l < kLeanCount; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
     body.constrain(state.q);
     forward_kinematics(body, state);
     leaned_states.push_back(std::move(state));
   }
-  std::array<std::size_t, 5> cursor{};
-  for (int l = leans; l < 5; ++l) cursor[l] = poses.size();  // leans not to be tried
+  std::array<std::size_t, kLeanCount> cursor{};
+  for (int l = leans; l < kLeanCount; ++l) cursor[l] = poses.size();  // leans not to be tried
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
-    for (int l = 0; l < 5; ++l) {
+    for (int l = 0; l < kLeanCount; ++l) {
       if (cursor[l] == poses.size()) continue;
-      const double cost = poses[cursor[l]].cost + 0.006 * kLeans[l];
+      const double cost = poses[cursor[l]].cost + lean_cost(kLeans[l]);
       if (best < 0 || cost < best_cost) {
         best = l;
         best_cost = cost;
@@ -489,6 +507,21 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     --blocked_path;
     return true;
   };
+  // Two rounds: first every finger on the part; only when no pose has
+  // that, poses raised off the support at any stand-off, flatter openings
+  // over it, and wraps whose other fingers rest on the support (the
+  // reported counts are the last round's).
+  for (int round = 0; round < 2 && path.empty(); ++round) {
+  if (round == 1) {
+    if (reachable == 0) break;
+    check.relax(true);
+    reachable = blocked_at = blocked_closing = blocked_pre = blocked_path = 0;
+    cursor.fill(0);
+    for (int l = leans; l < kLeanCount; ++l) cursor[l] = poses.size();
+    tried.clear();
+    ik_failed.clear();
+    planner_tries = 0;
+  }
   for (int pass = 0; pass < 2 && path.empty(); ++pass) {
     for (std::size_t i = 0; path.empty(); ++i) {
       if (pass == 0) {
@@ -534,25 +567,33 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         int variant = -1;
         bool part_in_way = false, reached = true;
         double support_depth = 0.0;  // the least any variant sank into a support, when that alone blocked it
+        double rise = 0.0;           // m the pose was raised off the support
         Eigen::VectorXd q;
       };
-      auto attempt_at = [&](double standoff) {
+      // At a stand-off s (m, back along the approach) and raised by `rise`:
+      // the first variant clear of the scene whose fingers close on the
+      // part; whether the part itself was in the way of any variant.
+      auto attempt_at = [&](double standoff, double rise) {
         Attempt a;
+        a.rise = rise;
         Eigen::Isometry3d away = c.world_from_tool;
-        away.translation() -= standoff * c.approach;
+        away.translation() += -standoff * c.approach + Eigen::Vector3d(0, rise, 0);
         a.q = q;
-        if (standoff > 0.0 && !ik.solve(state, away, a.q, start).converged()) {
+        if ((standoff > 0.0 || rise > 0.0) && !ik.solve(state, away, a.q, start).converged()) {
           a.reached = false;
           return a;
         }
         // Each opening with every thumb placement; a wider opening only when
-        // the part itself was in the way of the last one.
+        // the part was in the way of the last one, or, in the second round,
+        // the support (a hand over a handle lying on the bench opens flatter).
         for (int o = 0; o < openings && a.variant < 0; ++o) {
-          bool part_in_way_here = false;
+          bool in_way_here = false;
           for (int t = 0; t < thumbs && a.variant < 0; ++t) {
             const Variant& v = variants[o * thumbs + t];
             const auto b = check.blocker(a.q, v.postures.preshape);
-            part_in_way_here = part_in_way_here || b == ClearanceCheck::Blocker::Target;
+            a.part_in_way = a.part_in_way || b == ClearanceCheck::Blocker::Target;
+            in_way_here = in_way_here || b == ClearanceCheck::Blocker::Target ||
+                          (round == 1 && b == ClearanceCheck::Blocker::Support);
             if (b == ClearanceCheck::Blocker::Support &&
                 (a.support_depth == 0.0 || check.support_depth() < a.support_depth))
               a.support_depth = check.support_depth();
@@ -560,24 +601,27 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
             clear_somewhere = true;
             if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) a.variant = o * thumbs + t;
           }
-          a.part_in_way = a.part_in_way || part_in_way_here;
-          if (!part_in_way_here) break;
+          if (!in_way_here) break;
         }
         return a;
       };
-      Attempt found = attempt_at(0.0);
       // A hand that sinks only into the support (the fingers below a glass's
       // middle meet the table) rises until it rests on it within the
       // tolerance, as a person's little finger slides up the glass; at most
       // kMaxRise, and only as far as the arm follows.
-      for (double risen = 0.0; found.variant < 0 && !found.part_in_way && found.support_depth > 0.0;) {
-        const double rise = found.support_depth - 0.5 * ctx.world.tolerance() + 2e-4;
-        if (risen + rise > kMaxRise) break;
-        risen += rise;
-        c.world_from_tool.translation().y() += rise;
-        if (!ik.solve(state, c.world_from_tool, q, start).converged()) break;
-        found = attempt_at(0.0);
-      }
+      auto settle = [&](double standoff) {
+        Attempt a = attempt_at(standoff, 0.0);
+        // (In the first round only while the part itself is not in the way.)
+        while (a.reached && a.variant < 0 && a.support_depth > 0.0 && (round == 1 || !a.part_in_way)) {
+          const double rise = a.rise + a.support_depth - 0.5 * ctx.world.tolerance() + 2e-4;
+          if (rise > kMaxRise) break;
+          Attempt higher = attempt_at(standoff, rise);
+          if (!higher.reached) break;
+          a = std::move(higher);
+        }
+        return a;
+      };
+      Attempt found = settle(0.0);
       double standoff = 0.0;
       if (found.variant < 0 && found.part_in_way) {
         // Paper 001 §4.3: the hand's posture at the centre meets the part, so
@@ -586,8 +630,11 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         // arm no longer reaches), then halving within it.
         auto settled = [](const Attempt& a) { return a.reached && (a.variant >= 0 || !a.part_in_way); };
         double blocked = 0.0, clear = -1.0;
+        // (Raised off the support at each stand-off only in the second round.)
+        const double base_rise = found.rise;
+        auto at = [&](double s) { return round == 1 ? settle(s) : attempt_at(s, base_rise); };
         for (double s : {0.01, 0.02, kMaxStandoff}) {
-          Attempt a = attempt_at(s);
+          Attempt a = at(s);
           if (!a.reached) break;
           if (settled(a)) {
             clear = s;
@@ -598,7 +645,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         }
         while (clear > 0.0 && clear - blocked > 0.001) {
           const double mid = 0.5 * (blocked + clear);
-          Attempt a = attempt_at(mid);
+          Attempt a = at(mid);
           if (settled(a)) {
             clear = mid;
             found = std::move(a);
@@ -612,7 +659,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         variant = found.variant;
         q = found.q;
         c.standoff = standoff;
-        c.world_from_tool.translation() -= standoff * c.approach;
+        c.world_from_tool.translation() += -standoff * c.approach + Eigen::Vector3d(0, found.rise, 0);
       }
       if (variant < 0) {
         ++(clear_somewhere ? blocked_closing : blocked_at);
@@ -635,6 +682,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       if (try_way(d, planner_tries < kPlannerCandidates)) break;
       ++planner_tries;
     }
+  }
   }
   if (path.empty() && reachable > 0) {
     char buf[320];
