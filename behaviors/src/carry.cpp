@@ -6,6 +6,7 @@
 
 #include "prehend/behaviors/dichotomy.h"
 #include "hand_support.h"
+#include "motion_planner.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/engine/arm_ik.h"
 #include "prehend/motor/programs.h"
@@ -201,44 +202,128 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
              (lower->reason().empty() ? std::string() : " (" + lower->reason() + ")"));
 }
 
+// The retract's way back to rest, planned in joint space over the arm, the
+// trunk and (when the hand holds nothing) the fingers: straight when that is
+// clear, else by way of the withdrawn posture, else round what is in the way
+// (motion_planner.h). Clear means no hand sensor deeper than half the
+// tolerance in anything, or than it is at the start (a hand that let go of
+// the mug may still touch it). Empty when none is found.
+JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<DofId>& dofs, bool with_fingers,
+                                     const Eigen::VectorXd& withdrawn) {
+  const Hand& hand = ctx.actor.hand(p_.side);
+  const Body& body = *ctx.actor.body;
+  const BodyState& now = *ctx.actor.state;
+  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  const std::vector<SensorId> sensors = ctx.actor.sensors(hand);
+  const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
+  BodyState scratch = now;
+  std::vector<SensorContact> contacts;
+  // How deep each sensor may be in each object: half the tolerance, or what it is now.
+  std::vector<std::pair<std::pair<SensorId, ObjectId>, double>> allowed;
+  ctx.world.query(sensors, now, contacts);
+  for (const SensorContact& c : contacts) allowed.push_back({{c.sensor, c.object}, c.depth});
+  const double margin = 0.5 * ctx.world.tolerance();
+  auto valid = [&](const Eigen::VectorXd& x) {
+    scratch.q = now.q;
+    for (Eigen::Index k = 0; k < x.size(); ++k) scratch.q[dofs[static_cast<std::size_t>(k)]] = x[k];
+    body.constrain(scratch.q);
+    forward_kinematics(body, scratch);
+    ctx.world.query(sensors, scratch, contacts);
+    for (const SensorContact& c : contacts) {
+      double limit = margin;
+      for (const auto& [pair, depth] : allowed)
+        if (pair.first == c.sensor && pair.second == c.object) limit = std::max(limit, depth);
+      if (c.depth > limit + 1e-6) return false;
+    }
+    return true;
+  };
+  const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
+  const detail::SegmentCheck check{valid, levers.levers, levers.groups, ctx.world.tolerance()};
+  Eigen::VectorXd from(n);
+  for (Eigen::Index k = 0; k < n; ++k) from[k] = now.q[dofs[static_cast<std::size_t>(k)]];
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n);
+  auto path_of = [&](std::vector<Eigen::VectorXd> waypoints) {
+    std::vector<double> lengths;
+    for (std::size_t k = 1; k < waypoints.size(); ++k)
+      lengths.push_back((waypoints[k] - waypoints[k - 1]).cwiseAbs().dot(levers.levers));
+    return JointPath(std::move(waypoints), lengths);
+  };
+  auto clear = [&](const std::vector<Eigen::VectorXd>& waypoints) {
+    for (std::size_t k = 1; k < waypoints.size(); ++k)
+      if (!check.clear(waypoints[k - 1], waypoints[k])) return false;
+    return true;
+  };
+  if (clear({from, rest})) return path_of({from, rest});
+  if (clear({from, withdrawn, rest})) return path_of({from, withdrawn, rest});
+  // Round what is in the way: the arm and trunk with the fingers as they
+  // are, then the fingers to rest there.
+  const Eigen::Index nt = static_cast<Eigen::Index>(hand.arm->dofs.size() + spine.size());
+  detail::JointSpaceQuery query;
+  query.start = from.head(nt);
+  query.goal = rest.head(nt);
+  query.lower.resize(nt);
+  query.upper.resize(nt);
+  for (Eigen::Index k = 0; k < nt; ++k) {
+    query.lower[k] = body.dof_min(dofs[static_cast<std::size_t>(k)]);
+    query.upper[k] = body.dof_max(dofs[static_cast<std::size_t>(k)]);
+  }
+  query.levers = levers.levers.head(nt);
+  query.max_step = ctx.world.tolerance();
+  Eigen::VectorXd x = from;
+  query.valid = [&](const Eigen::VectorXd& t) {
+    x.head(nt) = t;
+    return valid(x);
+  };
+  const detail::JointSpacePath way = detail::plan_joint_path(query);
+  if (!way.found()) return {};
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const Eigen::VectorXd& t : way.waypoints) {
+    Eigen::VectorXd w = from;
+    w.head(nt) = t;
+    waypoints.push_back(std::move(w));
+  }
+  if (n > nt) waypoints.push_back(rest);
+  if (!clear(waypoints)) return {};
+  return path_of(std::move(waypoints));
+}
+
 void RetractBehavior::on_start(BehaviorContext& ctx) {
-  // First draw the hand back towards the body and up a little, clear of
-  // what it was near; then the joints go to the rest posture.
+  // Back to rest: the arm, the trunk and (holding nothing) the fingers,
+  // along a path planned clear of the scene. Drawn back towards the body
+  // and up a little first, where the straight way is not clear.
   Hand& hand = ctx.actor.hand(p_.side);
+  const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
+  std::vector<DofId> dofs = hand.arm->dofs;
+  for (const char* spine : {"vl1.flexion", "vt6.flexion"}) dofs.push_back(body.dof(spine));
+  if (!hand.held)
+    for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);
   const Eigen::Vector3d full = 0.25 * back + Eigen::Vector3d(0, 0.05, 0);
   // As far back as the arm reaches, found by dichotomy to 2% of the way
-  // (paper 001 §4.3): a goal beyond reach had the IK chase it along the
-  // joint limits every tick, and the wrist flailed by 15 deg in 50 ms.
-  const ArmIk ik(*ctx.actor.body, *hand.arm);
+  // (paper 001 §4.3).
+  const ArmIk ik(body, *hand.arm);
   IkOptions track;
   track.max_attempts = 1;
   const Eigen::Isometry3d from = wrist_pose(ctx, hand);
+  Eigen::VectorXd withdrawn_q = state.q;
   auto reaches = [&](double shortfall) {
     Eigen::Isometry3d goal = from;
     goal.translation() += (1.0 - shortfall) * full;
-    Eigen::VectorXd q = state.q;
-    return ik.solve(state, goal, q, track).converged();
+    withdrawn_q = state.q;
+    return ik.solve(state, goal, withdrawn_q, track).converged();
   };
   const double shortfall = nearest_clear_offset(reaches, 0.0, 1.0, 0.02).value_or(1.0);
-  // Any end is accepted: the arm follows as far as it can.
-  move_ = run(ctx, move_wrist(ctx, hand, "withdraw", (1.0 - shortfall) * full, 0.4 * p_.duration, 1.0, 3.2));
+  reaches(shortfall);
+  Eigen::VectorXd withdrawn(static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t k = 0; k < dofs.size(); ++k) withdrawn[static_cast<Eigen::Index>(k)] = withdrawn_q[dofs[k]];
+  JointPath back_path = plan_back(ctx, dofs, !hand.held, withdrawn);
+  if (back_path.empty())
+    return fail(ctx, OutcomeKind::Collides,
+                "no way back to rest clear of the scene for the " + std::string(p_.side == 'l' ? "left" : "right") + " hand");
+  move_ = run(ctx, std::make_unique<JointPathProgram>("retract", dofs, std::move(back_path), p_.duration));
 }
 
-void RetractBehavior::on_update(BehaviorContext& ctx) {
-  if (ctx.actor.motor->program(move_)->running()) return;
-  if (!resting_) {
-    resting_ = true;
-    Hand& hand = ctx.actor.hand(p_.side);
-    std::vector<DofId> dofs = hand.arm->dofs;
-    if (!hand.held)
-      for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
-    for (const char* spine : {"vl1.flexion", "vt6.flexion"}) dofs.push_back(ctx.actor.body->dof(spine));
-    move_ = run(ctx, MoveJointsProgram::to("rest", dofs, std::vector<double>(dofs.size(), 0.0), 0.6 * p_.duration));
-    return;
-  }
-  succeed(ctx);
-}
+void RetractBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, move_, OutcomeKind::Collides); }
 
 }  // namespace prehend

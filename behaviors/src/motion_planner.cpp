@@ -115,6 +115,37 @@ class ResolutionValidator : public ob::MotionValidator {
 
 }  // namespace
 
+HandLevers hand_sensor_levers(const Body& body, const BodyState& now, const Hand& hand, const std::vector<DofId>& spine,
+                              bool fingers) {
+  const Chain& arm = *hand.arm;
+  const double reach_of_hand = 1.1 * body.measurements().hand_length + 0.01;
+  std::vector<double> from_joint(arm.joints.size());  // to the wrist, along the chain
+  double beyond = 0.0;
+  for (std::size_t k = arm.joints.size(); k-- > 0;) {
+    from_joint[k] = beyond;
+    beyond += body.offset(arm.joints[k]).norm();
+  }
+  HandLevers out;
+  std::vector<double> levers;
+  for (DofId d : arm.dofs) {
+    const auto at = std::find(arm.joints.begin(), arm.joints.end(), body.dof_joint(d)) - arm.joints.begin();
+    levers.push_back(from_joint[static_cast<std::size_t>(at)] + reach_of_hand);
+  }
+  const Eigen::Vector3d shoulder = now.world_from_joint[arm.joints.front()].translation();
+  for (DofId d : spine)
+    levers.push_back((shoulder - now.world_from_joint[body.dof_joint(d)].translation()).norm() + beyond + reach_of_hand + 0.05);
+  out.groups.assign(levers.size(), -1);
+  // A finger's DOFs move only its own sensors, at most a finger's length away.
+  if (fingers)
+    for (int f = 1; f <= 5; ++f)
+      for (std::size_t k = 0; k < hand.fingers[f - 1]->dofs.size(); ++k) {
+        levers.push_back(0.65 * body.measurements().hand_length);
+        out.groups.push_back(f);
+      }
+  out.levers = Eigen::Map<const Eigen::VectorXd>(levers.data(), static_cast<Eigen::Index>(levers.size()));
+  return out;
+}
+
 JointSpacePath plan_joint_path(const JointSpaceQuery& query) {
   JointSpacePath out;
   if (!query.valid(query.start) || !query.valid(query.goal)) return out;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "prehend/behaviors/behavior.h"
+
 namespace prehend::detail {
 
 struct JointSpaceQuery {
@@ -58,6 +60,19 @@ struct SegmentCheck {
   /// Whether every posture on a → b is valid, the ends included.
   bool clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks = nullptr) const;
 };
+
+/// For each DOF of a path over a hand's arm, `spine` and (when `fingers`)
+/// the hand's fingers, in that order: a bound on how far any of the hand's
+/// sensors is from its axis whatever the posture (the segments between, by
+/// the triangle inequality; the hand's length beyond the wrist; for the
+/// trunk, its distance to the shoulder now), and the SegmentCheck groups
+/// (-1 arm and trunk, f for finger f).
+struct HandLevers {
+  Eigen::VectorXd levers;
+  std::vector<int> groups;
+};
+HandLevers hand_sensor_levers(const Body& body, const BodyState& now, const Hand& hand, const std::vector<DofId>& spine,
+                              bool fingers);
 
 /// A clear path from query.start to query.goal, or none.
 JointSpacePath plan_joint_path(const JointSpaceQuery& query);

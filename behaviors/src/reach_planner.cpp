@@ -199,33 +199,6 @@ constexpr int kApproachSamples = 8;
 double lean_cost(double lean) { return 0.006 * lean + 0.0002 * lean * lean; }
 constexpr std::size_t kPlannerCandidates = 6;  // candidates the motion planner is tried on
 
-// For each DOF of a reach's path (the arm's, the trunk's, the fingers'), a
-// bound on how far any of the hand's sensors is from its axis, whatever the
-// posture: the lengths of the segments between (triangle inequality), the
-// hand's length beyond the wrist; for the trunk, its distance to the shoulder now.
-Eigen::VectorXd sensor_levers(const Body& body, const BodyState& now, const Chain& arm, const std::vector<DofId>& spine,
-                              std::size_t finger_count) {
-  const double hand = 1.1 * body.measurements().hand_length + 0.01;
-  std::vector<double> from_joint(arm.joints.size());  // to the wrist, along the chain
-  double beyond = 0.0;
-  for (std::size_t k = arm.joints.size(); k-- > 0;) {
-    from_joint[k] = beyond;
-    beyond += body.offset(arm.joints[k]).norm();
-  }
-  Eigen::VectorXd levers(static_cast<Eigen::Index>(arm.dofs.size() + spine.size() + finger_count));
-  Eigen::Index i = 0;
-  for (DofId d : arm.dofs) {
-    const auto at = std::find(arm.joints.begin(), arm.joints.end(), body.dof_joint(d)) - arm.joints.begin();
-    levers[i++] = from_joint[static_cast<std::size_t>(at)] + hand;
-  }
-  const Eigen::Vector3d shoulder = now.world_from_joint[arm.joints.front()].translation();
-  for (DofId d : spine)
-    levers[i++] = (shoulder - now.world_from_joint[body.dof_joint(d)].translation()).norm() + beyond + hand + 0.05;
-  // A finger's DOFs move only its own sensors, at most a finger's length away.
-  for (std::size_t k = 0; k < finger_count; ++k) levers[i++] = 0.65 * body.measurements().hand_length;
-  return levers;
-}
-
 // The reach as one path in joint space over the arm's DOFs, the trunk's and
 // the fingers' (in that order): from the posture now to the pre-grasp
 // posture, the fingers opening to wide by three quarters of the way, then in
@@ -427,9 +400,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // the hand clear of the scene, and a path to them that stays clear;
   // upright first, then leaning forward a little, as people do over a counter.
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
-  const Eigen::VectorXd levers = sensor_levers(body, now, *hand.arm, spine, finger_dofs.size());
-  std::vector<int> groups(hand.arm->dofs.size() + spine.size(), -1);
-  for (int f = 1; f <= 5; ++f) groups.insert(groups.end(), hand.fingers[f - 1]->dofs.size(), f);
+  const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine, true);
+  const Eigen::VectorXd& levers = hand_levers.levers;
+  const std::vector<int>& groups = hand_levers.groups;
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;

@@ -9,6 +9,7 @@
 #include "prehend/behaviors/behavior.h"
 #include "prehend/behaviors/grasp_frames.h"
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/motor/joint_path.h"
 
 namespace prehend {
 
@@ -151,7 +152,10 @@ class PlaceBehavior : public Behavior {
   void settle(BehaviorContext& ctx);
 };
 
-/// Back to the rest posture of the arm and hand.
+/// Back to the rest posture of the arm, the trunk and (holding nothing) the
+/// hand, along a path in joint space planned clear of the scene: straight,
+/// by way of the hand drawn back (up to 25 cm, as far as the arm reaches),
+/// or round what is in the way. Fails with "collides" when there is none.
 class RetractBehavior : public Behavior {
  public:
   struct Params {
@@ -163,9 +167,10 @@ class RetractBehavior : public Behavior {
  private:
   void on_start(BehaviorContext& ctx) override;
   void on_update(BehaviorContext& ctx) override;
+  JointPath plan_back(BehaviorContext& ctx, const std::vector<DofId>& dofs, bool with_fingers,
+                      const Eigen::VectorXd& withdrawn);
   Params p_;
   ProgramId move_ = -1;
-  bool resting_ = false;
 };
 
 class WaitBehavior : public Behavior {
