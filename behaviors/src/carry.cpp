@@ -77,23 +77,126 @@ bool follows_straightening(const BehaviorContext& ctx, const Hand& hand, const s
   return true;
 }
 
+// Whether a posture of `dofs` (the rest of the body as now) keeps the hand's
+// sensors clear: none deeper than half the tolerance in anything, or than it
+// is now (a hand that let go of the mug may still touch it; a finger resting
+// on the table under a lifted glass).
+class HandPathCheck {
+ public:
+  HandPathCheck(const BehaviorContext& ctx, const Hand& hand, std::vector<DofId> dofs)
+      : ctx_(ctx), dofs_(std::move(dofs)), sensors_(ctx.actor.sensors(hand)), scratch_(*ctx.actor.state) {
+    ctx.world.query(sensors_, *ctx.actor.state, contacts_);
+    for (const SensorContact& c : contacts_) allowed_.push_back({c.sensor, c.object, c.depth});
+  }
+  bool operator()(const Eigen::VectorXd& x) {
+    const Body& body = *ctx_.actor.body;
+    scratch_.q = ctx_.actor.state->q;
+    for (Eigen::Index k = 0; k < x.size(); ++k) scratch_.q[dofs_[static_cast<std::size_t>(k)]] = x[k];
+    body.constrain(scratch_.q);
+    forward_kinematics(body, scratch_);
+    ctx_.world.query(sensors_, scratch_, contacts_);
+    for (const SensorContact& c : contacts_) {
+      double limit = 0.5 * ctx_.world.tolerance();
+      for (const Allowed& a : allowed_)
+        if (a.sensor == c.sensor && a.object == c.object) limit = std::max(limit, a.depth);
+      if (c.depth > limit + 1e-6) return false;
+    }
+    return true;
+  }
+
+ private:
+  struct Allowed {
+    SensorId sensor;
+    ObjectId object;
+    double depth;
+  };
+  const BehaviorContext& ctx_;
+  std::vector<DofId> dofs_;
+  std::vector<SensorId> sensors_;
+  BodyState scratch_;
+  std::vector<SensorContact> contacts_;
+  std::vector<Allowed> allowed_;
+};
+
+// The carry as a path in joint space over the arm and the trunk: the wrist
+// along the straight line, its orientation kept (or, where the arm cannot,
+// tilted by up to 10 deg), the trunk straightening to `spine_goal` on the
+// same progress; sampled every centimetre and checked as HandPathCheck says.
+// Empty when a sample is out of reach or a posture not clear.
+JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::Vector3d& offset,
+                     const std::vector<DofId>& spine, const std::vector<double>& spine_goal) {
+  const Body& body = *ctx.actor.body;
+  const BodyState& now = *ctx.actor.state;
+  std::vector<DofId> dofs = hand.arm->dofs;
+  dofs.insert(dofs.end(), spine.begin(), spine.end());
+  const ArmIk ik(body, *hand.arm);
+  IkOptions track, tilt;
+  track.max_attempts = 1;
+  tilt = track;
+  tilt.orientation_weight = 0.1 * track.orientation_weight;
+  tilt.orientation_tolerance = 10.0 * detail::kDeg;
+  const Eigen::Isometry3d from = wrist_pose(ctx, hand);
+  const int samples = std::max(12, static_cast<int>(std::ceil(offset.norm() / 0.01)));
+  BodyState s = now;
+  Eigen::VectorXd q = now.q;
+  auto values = [&](const Eigen::VectorXd& full) {
+    Eigen::VectorXd x(static_cast<Eigen::Index>(dofs.size()));
+    for (std::size_t k = 0; k < dofs.size(); ++k) x[static_cast<Eigen::Index>(k)] = full[dofs[k]];
+    return x;
+  };
+  std::vector<Eigen::VectorXd> waypoints{values(now.q)};
+  for (int k = 1; k <= samples; ++k) {
+    const double f = double(k) / samples;
+    for (std::size_t i = 0; i < spine.size(); ++i) s.q[spine[i]] = now.q[spine[i]] + f * (spine_goal[i] - now.q[spine[i]]);
+    forward_kinematics(body, s);
+    for (DofId d : spine) q[d] = s.q[d];
+    Eigen::Isometry3d goal = from;
+    goal.translation() += f * offset;
+    Eigen::VectorXd tried = q;
+    if (!ik.solve(s, goal, tried, track).converged()) {
+      tried = q;
+      if (!ik.solve(s, goal, tried, tilt).converged()) return {};
+    }
+    q = tried;
+    waypoints.push_back(values(q));
+  }
+  HandPathCheck clear(ctx, hand, dofs);
+  const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, false);
+  const detail::SegmentCheck check{std::ref(clear), levers.levers, levers.groups, ctx.world.tolerance()};
+  for (std::size_t k = 1; k < waypoints.size(); ++k)
+    if (!check.clear(waypoints[k - 1], waypoints[k])) return {};
+  return JointPath(std::move(waypoints), std::vector<double>(static_cast<std::size_t>(samples), 1.0));
+}
+
 }  // namespace
 
 void CarryBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, std::string(p_.side == 'l' ? "left" : "right") + " hand holds nothing");
-  // Carrying a little short of the goal is no failure: within 1.5 cm and 10 deg.
-  move_ = run(ctx, move_wrist(ctx, hand, type() + " " + ctx.world.object_name(*hand.held), p_.offset, p_.duration,
-                              0.015, 10.0 * detail::kDeg));
+  const std::string name = type() + " " + ctx.world.object_name(*hand.held);
   // Lifting straightens a trunk that leant forward to reach, halfway, when
   // the arm can follow that (not when it is at full stretch over a table).
-  if (p_.offset.y() > 0.0) {
-    std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
-    std::vector<double> half;
-    for (DofId d : spine) half.push_back(0.5 * ctx.actor.state->q[d]);
-    if (std::abs(half[0]) + std::abs(half[1]) > 1e-6 && follows_straightening(ctx, hand, spine, half, p_.offset))
-      run(ctx, MoveJointsProgram::to("straighten", spine, half, p_.duration, priority::kPosture));
+  const std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
+  std::vector<double> goal;
+  for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
+  if (p_.offset.y() > 0.0 && std::abs(goal[0]) + std::abs(goal[1]) > 1e-6) {
+    std::vector<double> half{0.5 * goal[0], 0.5 * goal[1]};
+    if (follows_straightening(ctx, hand, spine, half, p_.offset)) goal = half;
   }
+  // Along a path checked clear of the scene where there is one...
+  JointPath path = plan_carry(ctx, hand, p_.offset, spine, goal);
+  if (!path.empty()) {
+    std::vector<DofId> dofs = hand.arm->dofs;
+    dofs.insert(dofs.end(), spine.begin(), spine.end());
+    move_ = run(ctx, std::make_unique<JointPathProgram>(name, std::move(dofs), std::move(path), p_.duration));
+    return;
+  }
+  // ... else tracked tick by tick as far as the arm follows; within 1.5 cm
+  // and 10 deg of the goal is no failure (and what it drives into, the
+  // tick's contact check fails).
+  move_ = run(ctx, move_wrist(ctx, hand, name, p_.offset, p_.duration, 0.015, 10.0 * detail::kDeg));
+  if (goal[0] != ctx.actor.state->q[spine[0]] || goal[1] != ctx.actor.state->q[spine[1]])
+    run(ctx, MoveJointsProgram::to("straighten", spine, goal, p_.duration, priority::kPosture));
 }
 
 void CarryBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, move_, OutcomeKind::CannotReach); }
@@ -205,40 +308,18 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
 // The retract's way back to rest, planned in joint space over the arm, the
 // trunk and (when the hand holds nothing) the fingers: straight when that is
 // clear, else by way of the withdrawn posture, else round what is in the way
-// (motion_planner.h). Clear means no hand sensor deeper than half the
-// tolerance in anything, or than it is at the start (a hand that let go of
-// the mug may still touch it). Empty when none is found.
+// (motion_planner.h); every posture as HandPathCheck says. Empty when none
+// is found.
 JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<DofId>& dofs, bool with_fingers,
                                      const Eigen::VectorXd& withdrawn) {
   const Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
-  const std::vector<SensorId> sensors = ctx.actor.sensors(hand);
   const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
-  BodyState scratch = now;
-  std::vector<SensorContact> contacts;
-  // How deep each sensor may be in each object: half the tolerance, or what it is now.
-  std::vector<std::pair<std::pair<SensorId, ObjectId>, double>> allowed;
-  ctx.world.query(sensors, now, contacts);
-  for (const SensorContact& c : contacts) allowed.push_back({{c.sensor, c.object}, c.depth});
-  const double margin = 0.5 * ctx.world.tolerance();
-  auto valid = [&](const Eigen::VectorXd& x) {
-    scratch.q = now.q;
-    for (Eigen::Index k = 0; k < x.size(); ++k) scratch.q[dofs[static_cast<std::size_t>(k)]] = x[k];
-    body.constrain(scratch.q);
-    forward_kinematics(body, scratch);
-    ctx.world.query(sensors, scratch, contacts);
-    for (const SensorContact& c : contacts) {
-      double limit = margin;
-      for (const auto& [pair, depth] : allowed)
-        if (pair.first == c.sensor && pair.second == c.object) limit = std::max(limit, depth);
-      if (c.depth > limit + 1e-6) return false;
-    }
-    return true;
-  };
+  HandPathCheck valid(ctx, hand, dofs);
   const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
-  const detail::SegmentCheck check{valid, levers.levers, levers.groups, ctx.world.tolerance()};
+  const detail::SegmentCheck check{std::ref(valid), levers.levers, levers.groups, ctx.world.tolerance()};
   Eigen::VectorXd from(n);
   for (Eigen::Index k = 0; k < n; ++k) from[k] = now.q[dofs[static_cast<std::size_t>(k)]];
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n);

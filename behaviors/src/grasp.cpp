@@ -23,6 +23,9 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const HandPostures postures = hand_postures(body, p_.side, type_, hand.thumb_variant);
+  std::vector<ObjectId> supports;  // what the fingers may rest on beside the part
+  for (std::size_t o = 0; o < ctx.scene.objects.size(); ++o)
+    if (ctx.scene.objects[o].support) supports.push_back(static_cast<ObjectId>(o));
   fingers_.clear();
   for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
@@ -33,8 +36,9 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
     const std::size_t first_dof = detail::finger_first_dof(hand, f);
     const std::vector<double> closed(postures.closed.begin() + first_dof,
                                      postures.closed.begin() + first_dof + chain.dofs.size());
-    fingers_.emplace_back(f, run(ctx, std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed,
-                                                                           sensors, duration, object_)));
+    auto close = std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed, sensors, duration, object_);
+    close->stop_on_neighbours(supports);
+    fingers_.emplace_back(f, run(ctx, std::move(close)));
   }
 }
 

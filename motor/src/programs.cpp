@@ -385,7 +385,13 @@ void CloseFingerProgram::sense(const MotorContext& ctx) {
   touching_.clear();
   for (const SensorContact& c : ctx.world.contacts()) {
     for (const auto& [sensor, joint] : sensors_) {
-      if (c.sensor != sensor || (target_ >= 0 && c.object != target_)) continue;
+      if (c.sensor != sensor) continue;
+      if (target_ >= 0 && c.object != target_) {
+        // A neighbour (not a support) stops the segment as the target does.
+        if (stop_on_neighbours_ && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end())
+          for (int j = 0; j <= joint; ++j) frozen_[j] = true;
+        continue;
+      }
       touched_ = true;
       if (std::find(touching_.begin(), touching_.end(), c.object) == touching_.end()) touching_.push_back(c.object);
       // The touching segment and everything proximal to it stop.

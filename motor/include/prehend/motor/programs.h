@@ -188,6 +188,14 @@ class CloseFingerProgram : public MotorProgram {
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
   void sense(const MotorContext& ctx) override;
+  /// From now on, touching anything other than the target and `supports`
+  /// (the can beside the glass) stops the joints up to the touching segment
+  /// too, so that a finger rests on a neighbour instead of pressing into it;
+  /// the supports (the table) still only bound the closing.
+  void stop_on_neighbours(std::vector<ObjectId> supports) {
+    supports_ = std::move(supports);
+    stop_on_neighbours_ = true;
+  }
   /// True when one of its sensors touched something.
   bool touched() const { return touched_; }
   /// Objects its sensors touch (after the last pass).
@@ -209,6 +217,8 @@ class CloseFingerProgram : public MotorProgram {
   ObjectId target_;
   std::vector<double> c_, next_;  // closing parameter per chain joint, 0..1
   std::vector<bool> frozen_;     // per chain joint
+  std::vector<ObjectId> supports_;
+  bool stop_on_neighbours_ = false;
   bool touched_ = false;
   std::vector<ObjectId> touching_;
   BodyState scratch_;
