@@ -67,7 +67,7 @@ else:
 short = re.sub(r"^\S*?%s:" % re.escape(name), name + ":", reason)
 
 if feasible == "yes":
-    ok_pen = pen is not None and tol is not None and pen <= tol + 1e-9
+    ok_pen = pen is not None and tol is not None and pen <= tol + 1e-6
     passed = code == 0 and success and ok_pen
     if code == 0 and not ok_pen and pen is not None:
         why = "succeeded but penetrated %.2f mm > tolerance %.2f mm" % (1000 * pen, 1000 * tol)

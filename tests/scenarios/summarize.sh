@@ -23,7 +23,8 @@ tail -n +2 "$here/scenarios.csv" | while IFS= read -r row; do
   case $row in ''|'#'*) continue ;; esac
   plan=${row%%,*}; rest=${row#*,}
   category=${rest%%,*}; rest=${rest#*,}
-  feasible=${rest%%,*}; expect=${rest#*,}
+  feasible=${rest%%,*}; rest=${rest#*,}
+  expect=${rest%%,*}
   base=$(basename "$plan" .xml)
   printf '%s\t%s\t' "$category" "$feasible" >>"$records"
   SCENARIO_RECORD=$records bash "$here/run_scenario.sh" "$program" "$here/$plan" "$out/$base" "$feasible" "$expect" </dev/null
