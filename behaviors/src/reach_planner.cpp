@@ -229,35 +229,40 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   auto clear_on_way = [&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, false); };
   const SegmentCheck on_way{clear_on_way, w.levers, w.groups, w.max_step};
 
-  // The approach: IK along the straight line, tracked from the pre-grasp posture.
-  std::vector<Eigen::VectorXd> approach{full(w.q_pre, w.wide)};
-  {
+  // The approach from a pre-grasp posture: IK along the straight line,
+  // tracked from it, the fingers going from wide to the pre-shape; empty
+  // when the arm cannot follow it or it is not clear.
+  // The hand may come to rest on the support at the end of the approach.
+  const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
+                             w.levers, w.groups, w.max_step};
+  auto approach_from = [&](const Eigen::VectorXd& q_pre) {
+    std::vector<Eigen::VectorXd> approach{full(q_pre, w.wide)};
     IkOptions track;
     track.max_attempts = 1;
-    Eigen::VectorXd q = w.q_pre;
+    Eigen::VectorXd q = q_pre;
     std::vector<double> fingers(nf);
     for (int k = 1; k <= kApproachSamples; ++k) {
       const double u = double(k) / kApproachSamples;
-      if (!w.ik.solve(w.leaned, lerp(w.pre, w.grasp, u), q, track).converged()) return std::nullopt;
+      if (!w.ik.solve(w.leaned, lerp(w.pre, w.grasp, u), q, track).converged()) return std::vector<Eigen::VectorXd>{};
       for (std::size_t i = 0; i < nf; ++i) fingers[i] = w.wide[i] + u * (w.preshape[i] - w.wide[i]);
       approach.push_back(full(q, fingers));
     }
-    // The hand may come to rest on the support at the end of the approach.
-    const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
-                               w.levers, w.groups, w.max_step};
     for (std::size_t k = 0; k + 1 < approach.size(); ++k) {
       const bool last = k + 2 == approach.size();
-      if (!(last ? resting : on_way).clear(approach[k], approach[k + 1])) return std::nullopt;
+      if (!(last ? resting : on_way).clear(approach[k], approach[k + 1])) return std::vector<Eigen::VectorXd>{};
     }
-  }
+    return approach;
+  };
+  const std::vector<Eigen::VectorXd> approach = approach_from(w.q_pre);
+  if (approach.empty()) return std::nullopt;
 
   // The whole path over a transport (waypoints over the arm and trunk):
   // the fingers open to wide by three quarters of it, the approach follows.
   // Each segment's length is the hand's travel (and a centimetre per radian
   // of turn), so that the progress moves the hand with a bell-shaped speed.
   const Eigen::Index nt = static_cast<Eigen::Index>(na + ns);
-  auto assemble = [&](std::vector<Eigen::VectorXd> transport, std::vector<Eigen::VectorXd>& waypoints,
-                      std::vector<double>& lengths) {
+  auto assemble = [&](std::vector<Eigen::VectorXd> transport, const std::vector<Eigen::VectorXd>& approach,
+                      std::vector<Eigen::VectorXd>& waypoints, std::vector<double>& lengths) {
     if (transport.size() == 2)  // a waypoint at three quarters, where the fingers are wide
       transport.insert(transport.begin() + 1, transport[0] + 0.75 * (transport[1] - transport[0]));
     std::vector<Eigen::Isometry3d> hand;
@@ -290,27 +295,66 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     return true;
   };
 
-  // Straight there when that is clear, or over a via posture raised above
-  // the way (up from the hanging arm over a table's edge: most reaches)...
+  // Straight there in joint space when that is clear; else the hand along
+  // straight lines to the pre-grasp pose, over a via point raised above
+  // the way (up from the hanging arm over a table's edge: most reaches),
+  // the arm tracking it by IK, the trunk leaning on the same progress...
   const Eigen::VectorXd from = full(w.now.q, w.current).head(nt), to = approach.front().head(nt);
   std::vector<Eigen::VectorXd> waypoints;
   std::vector<double> lengths;
-  if (assemble({from, to}, waypoints, lengths)) return JointPath(std::move(waypoints), lengths);
+  if (assemble({from, to}, approach, waypoints, lengths)) return JointPath(std::move(waypoints), lengths);
   {
     IkOptions track;
     track.max_attempts = 1;
     const Eigen::Isometry3d start_pose = w.ik.tool_pose(w.now, w.now.q);
-    BodyState midway = w.now;
-    for (std::size_t k = 0; k < ns; ++k)
-      midway.q[w.spine[k]] = w.now.q[w.spine[k]] + 0.6 * (w.leaned.q[w.spine[k]] - w.now.q[w.spine[k]]);
-    forward_kinematics(w.body, midway);
-    for (double lift : {0.06, 0.12, 0.2}) {
-      Eigen::Isometry3d via = lerp(start_pose, w.pre, 0.6);
-      via.translation().y() = std::max(via.translation().y(), w.pre.translation().y()) + lift;
-      Eigen::VectorXd q = midway.q;
-      if (!w.ik.solve(midway, via, q, track).converged()) continue;
-      if (assemble({from, full(q, w.current).head(nt), to}, waypoints, lengths))
-        return JointPath(std::move(waypoints), lengths);
+    // Via points 60% of the way, then early on (up first, for a hand that
+    // starts below the table's edge).
+    static constexpr std::pair<double, double> kVias[] = {{0.0, 0.0},  {0.6, 0.06}, {0.6, 0.12}, {0.6, 0.2},
+                                                          {0.25, 0.06}, {0.25, 0.12}, {0.25, 0.2}};
+    for (const auto& [at, lift] : kVias) {
+      std::vector<Eigen::Isometry3d> legs{start_pose};
+      if (lift > 0.0) {
+        Eigen::Isometry3d via = lerp(start_pose, w.pre, at);
+        via.translation().y() = std::max(via.translation().y(), w.pre.translation().y()) + lift;
+        legs.push_back(via);
+      }
+      legs.push_back(w.pre);
+      std::vector<double> leg_length;
+      double total = 0.0;
+      for (std::size_t k = 1; k < legs.size(); ++k) {
+        const PoseError e = pose_error(legs[k - 1], legs[k]);
+        leg_length.push_back(e.position + 0.01 * e.orientation);
+        total += leg_length.back();
+      }
+      std::vector<Eigen::VectorXd> tracked{from};
+      BodyState base = w.now;
+      Eigen::VectorXd q = w.now.q;
+      double done = 0.0;
+      bool followed = true;
+      constexpr int kSamplesPerLeg = 24;
+      for (std::size_t leg = 1; leg < legs.size() && followed; ++leg) {
+        for (int k = 1; k <= kSamplesPerLeg && followed; ++k) {
+          const double f = total > 0.0 ? (done + leg_length[leg - 1] * k / kSamplesPerLeg) / total : 1.0;
+          for (std::size_t i = 0; i < ns; ++i)
+            base.q[w.spine[i]] = w.now.q[w.spine[i]] + f * (w.leaned.q[w.spine[i]] - w.now.q[w.spine[i]]);
+          forward_kinematics(w.body, base);
+          for (DofId d : w.spine) q[d] = base.q[d];
+          followed = w.ik.solve(base, lerp(legs[leg - 1], legs[leg], double(k) / kSamplesPerLeg), q, track).converged();
+          tracked.push_back(full(q, w.current).head(nt));
+        }
+        done += leg_length[leg - 1];
+      }
+      if (!followed) continue;
+      // The approach starts where the tracking ended (the arm's swivel may
+      // differ from the pre-grasp posture's).
+      Eigen::VectorXd q_end = w.q_pre;
+      for (Eigen::Index k = 0; k < nt; ++k) {
+        const DofId d = k < static_cast<Eigen::Index>(na) ? arm[k] : w.spine[k - na];
+        q_end[d] = tracked.back()[k];
+      }
+      const std::vector<Eigen::VectorXd> from_end = approach_from(q_end);
+      if (from_end.empty()) continue;
+      if (assemble(tracked, from_end, waypoints, lengths)) return JointPath(std::move(waypoints), lengths);
     }
   }
 
@@ -342,7 +386,7 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     return true;
   };
   const JointSpacePath way = plan_joint_path(transport);
-  if (!way.found() || !assemble(way.waypoints, waypoints, lengths)) return std::nullopt;
+  if (!way.found() || !assemble(way.waypoints, approach, waypoints, lengths)) return std::nullopt;
   w.planned = true;
   return JointPath(std::move(waypoints), lengths);
 }
