@@ -341,6 +341,9 @@ std::optional<JointPath> plan_way(WayQuery& w) {
           for (DofId d : w.spine) q[d] = base.q[d];
           followed = w.ik.solve(base, lerp(legs[leg - 1], legs[leg], double(k) / kSamplesPerLeg), q, track).converged();
           tracked.push_back(full(q, w.current).head(nt));
+          // A sample where the arm flips to another IK branch (a joint
+          // turning more than 10 deg between two samples) is no way to follow.
+          followed = followed && (tracked.back() - tracked[tracked.size() - 2]).cwiseAbs().maxCoeff() < 10.0 * kDeg;
         }
         done += leg_length[leg - 1];
       }

@@ -306,7 +306,8 @@ TEST_P(EveryExample, ArmsAndTrunkNeverJump) {
 INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
                          ::testing::Values("take_glass.xml", "move_glass.xml", "pinch_pen.xml", "take_ball.xml",
                                            "take_bottle.xml", "take_hammer.xml", "take_mug.xml", "carry_box.xml",
-                                           "press_button.xml"));
+                                           "press_button.xml", "take_glass_clutter.xml", "take_flashlight.xml",
+                                           "mug_then_glass.xml"));
 
 TEST(Examples, TheBallIsHeldInForceClosure) {
   const Plan plan = load_plan(kExamples + "/take_ball.xml");
@@ -385,6 +386,55 @@ TEST(Examples, CarryTheBoxWithBothHands) {
   EXPECT_NEAR(r.recording.frames.back().objects[1].translation().y(), 1.075, 0.002);  // and set down again
   EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
+}
+
+// Clutter: a box stands in front of the glass and a bottle beside it. The
+// reach goes round them (the motion planner), every finger closes on the
+// glass, nothing goes deeper than the tolerance, and a second run in the same
+// process (the planner's generators seeded per query) is identical.
+TEST(Examples, TakeTheGlassBehindTheBox) {
+  const Plan plan = load_plan(kExamples + "/take_glass_clutter.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_NE(r.behaviors.at(0).detail.find("round what was in the way"), std::string::npos) << r.behaviors.at(0).detail;
+  ASSERT_EQ(r.grasps.size(), 1u);
+  EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + 1e-6);
+  const RunResult again = run_plan(plan);
+  ASSERT_EQ(again.recording.frames.size(), r.recording.frames.size());
+  for (std::size_t i = 0; i < r.recording.frames.size(); ++i)
+    ASSERT_EQ(again.recording.frames[i].q, r.recording.frames[i].q) << "frame " << i;
+}
+
+// A sequence of two takes: the second reach starts from wherever the place
+// left the arm, not from rest.
+TEST(Examples, TheMugThenTheGlassWithOneHand) {
+  const Plan plan = load_plan(kExamples + "/mug_then_glass.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_EQ(r.grasps.size(), 2u);
+  EXPECT_EQ(r.grasps[0].object, "mug");
+  EXPECT_EQ(r.grasps[1].object, "glass");
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + 1e-6);
+}
+
+// A run that drives a hand into the scene is a failure, named with the
+// behaviour, the sensor, the object and the time (paper 002 §4.3, "collides").
+TEST(Plans, DrivingTheHandIntoTheCounterFailsTheRun) {
+  const Plan plan = parse_plan(R"(<plan version="1" scene="../assets/scenes/kitchen.xml" time_limit="10s">
+  <take object="glass"/>
+  <move offset="0 -30cm 0" duration="1s"/>
+</plan>)", "plan.xml", kExamples);
+  const RunResult r = run_plan(plan);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("plan/move: collides:"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("into 'counter' at"), std::string::npos) << r.failure;
+  // The run stops there, before the move's second is out.
+  const BehaviorReport& move = r.behaviors.back();
+  ASSERT_EQ(move.type, "move");
+  EXPECT_EQ(move.outcome.kind, OutcomeKind::Collides);
+  EXPECT_LT(move.end, move.start + 1.0);
+  EXPECT_LT(r.simulated_time, move.start + 1.0);
 }
 
 TEST(Examples, GlassTwoMetresAwayCannotBeReached) {
