@@ -2,6 +2,8 @@
 // evaluating the grasp's quality (quality_bench measures that):
 // simulated seconds per wall second, and one tick's time split into its
 // phases (plan and behaviours, motor control, kinematics, collision, record).
+// And planning a reach on a cluttered counter (round a box and beside a
+// bottle, with the motion planner): the planning alone, its first tick.
 
 #include <benchmark/benchmark.h>
 
@@ -41,6 +43,25 @@ void BM_TakeGlass(benchmark::State& st) {
 }
 
 BENCHMARK(BM_TakeGlass)->Unit(benchmark::kMillisecond);
+
+void BM_PlanReachInClutter(benchmark::State& st) {
+  // One tick of a reach: the behaviour starts, which is when it plans.
+  const Plan plan = parse_plan(R"(<plan version="1" scene="../assets/scenes/cluttered_counter.xml" time_limit="0.008s">
+  <reach object="glass" type="medium-wrap"/>
+</plan>)", "clutter.xml", PREHEND_SOURCE_DIR "/examples");
+  RunOptions options;
+  options.record = false;
+  options.evaluate_grasps = false;
+  for (auto _ : st) {
+    const RunResult r = run_plan(plan, options);
+    // The reach is still running when the tick ends: planned, not failed.
+    if (!r.behaviors.at(0).outcome.ok() && r.behaviors.at(0).outcome.kind != OutcomeKind::Stopped)
+      st.SkipWithError(r.behaviors.at(0).outcome.reason.c_str());
+    benchmark::DoNotOptimize(r.profile.ticks);
+  }
+}
+
+BENCHMARK(BM_PlanReachInClutter)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
