@@ -274,9 +274,15 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     for (std::size_t k = 1; k < approach.size(); ++k) hand.push_back(w.ik.tool_pose(w.leaned, posed(approach[k])));
     // (The poses are for the leaned trunk: close enough for sharing out the time.)
     lengths.clear();
+    // A segment where the joints turn much and the hand little (the arm
+    // settling its swivel) still takes time: 3 cm per radian of the largest
+    // joint turn, so no joint jumps in a tick.
+    std::vector<Eigen::VectorXd> arm_and_trunk(transport.begin(), transport.end());
+    for (std::size_t k = 1; k < approach.size(); ++k) arm_and_trunk.push_back(approach[k].head(nt));
     for (std::size_t k = 1; k < hand.size(); ++k) {
       const PoseError e = pose_error(hand[k - 1], hand[k]);
-      lengths.push_back(e.position + 0.01 * e.orientation);
+      const double turn = (arm_and_trunk[k] - arm_and_trunk[k - 1]).cwiseAbs().maxCoeff();
+      lengths.push_back(std::max(e.position + 0.01 * e.orientation, 0.03 * turn));
     }
     double total = 0.0, travelled = 0.0;
     for (std::size_t k = 0; k + 1 < transport.size(); ++k) total += lengths[k];
@@ -342,8 +348,13 @@ std::optional<JointPath> plan_way(WayQuery& w) {
           followed = w.ik.solve(base, lerp(legs[leg - 1], legs[leg], double(k) / kSamplesPerLeg), q, track).converged();
           tracked.push_back(full(q, w.current).head(nt));
           // A sample where the arm flips to another IK branch (a joint
-          // turning more than 10 deg between two samples) is no way to follow.
-          followed = followed && (tracked.back() - tracked[tracked.size() - 2]).cwiseAbs().maxCoeff() < 10.0 * kDeg;
+          // turning more than 10 deg between two samples) is no way to
+          // follow; but the hanging arm is at a singularity, where the first
+          // samples settle its swivel (the time shared out below lets the
+          // shoulder turn there without jumping).
+          const bool settling = leg == 1 && k <= kSamplesPerLeg / 4;
+          followed = followed &&
+                     (tracked.back() - tracked[tracked.size() - 2]).cwiseAbs().maxCoeff() < (settling ? 40.0 : 10.0) * kDeg;
         }
         done += leg_length[leg - 1];
       }
