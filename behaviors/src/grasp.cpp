@@ -19,13 +19,20 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   close_fingers(ctx, p_.duration);
 }
 
+namespace {
+// What a hand may rest on beside the part it grasps (the table).
+std::vector<ObjectId> supports(const BehaviorContext& ctx) {
+  std::vector<ObjectId> out;
+  for (std::size_t o = 0; o < ctx.scene.objects.size(); ++o)
+    if (ctx.scene.objects[o].support) out.push_back(static_cast<ObjectId>(o));
+  return out;
+}
+}  // namespace
+
 void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
   Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const HandPostures postures = hand_postures(body, p_.side, type_, hand.thumb_variant);
-  std::vector<ObjectId> supports;  // what the fingers may rest on beside the part
-  for (std::size_t o = 0; o < ctx.scene.objects.size(); ++o)
-    if (ctx.scene.objects[o].support) supports.push_back(static_cast<ObjectId>(o));
   fingers_.clear();
   for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
@@ -37,7 +44,7 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
     const std::vector<double> closed(postures.closed.begin() + first_dof,
                                      postures.closed.begin() + first_dof + chain.dofs.size());
     auto close = std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed, sensors, duration, object_);
-    close->stop_on_neighbours(supports);
+    close->stop_on_neighbours(supports(ctx));
     fingers_.emplace_back(f, run(ctx, std::move(close)));
   }
 }
@@ -86,9 +93,10 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
     // The gap the reach left, and 5 mm more (a part that is not where its
     // primitive says, a mesh a little inside it).
     const double reach = hand.palm_gap + 0.005;
-    palm_in_ = run(ctx, std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
-                                                          reach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand),
-                                                          object_));
+    auto palm_in = std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
+                                                     reach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand), object_);
+    palm_in->keep_off_neighbours(supports(ctx));
+    palm_in_ = run(ctx, std::move(palm_in));
     phase_ = Phase::PalmIn;
     return;
   }

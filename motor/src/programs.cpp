@@ -269,7 +269,13 @@ void ApproachProgram::start(const MotorContext& ctx) {
 
 bool ApproachProgram::too_deep(const MotorContext& ctx, const Eigen::VectorXd& q) {
   scratch_.q = q;
-  return any_too_deep(ctx, arm_.joints.front(), sensors_, scratch_, query_);
+  if (any_too_deep(ctx, arm_.joints.front(), sensors_, scratch_, query_)) return true;
+  if (!keep_off_neighbours_) return false;
+  for (const SensorContact& c : query_)
+    if (c.object != target_ && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end() &&
+        c.depth > 0.5 * ctx.world.tolerance() + 1e-6)
+      return true;
+  return false;
 }
 
 void ApproachProgram::update(const MotorContext& ctx, std::span<double> targets) {

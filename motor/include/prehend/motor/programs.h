@@ -151,6 +151,14 @@ class ApproachProgram : public MotorProgram {
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
   void sense(const MotorContext& ctx) override;
+  /// From now on, a step that would put a sensor deeper than half the
+  /// tolerance into anything but the target and `supports` (the can beside
+  /// the glass) does not fit either, so that what follows (the lift) has
+  /// room to spare.
+  void keep_off_neighbours(std::vector<ObjectId> supports) {
+    supports_ = std::move(supports);
+    keep_off_neighbours_ = true;
+  }
   /// How far it went (m).
   double travelled() const { return travelled_; }
 
@@ -165,6 +173,8 @@ class ApproachProgram : public MotorProgram {
   SensorId stop_sensor_;
   ObjectId target_;
   Eigen::Isometry3d start_pose_ = Eigen::Isometry3d::Identity();
+  std::vector<ObjectId> supports_;
+  bool keep_off_neighbours_ = false;
   double travelled_ = 0.0;
   BodyState scratch_;
   Eigen::VectorXd q_;
