@@ -417,7 +417,7 @@ std::string ReachPlan::describe() const {
 }
 
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance, bool may_lean) {
+                     const GraspType& type, double approach_distance) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
@@ -482,7 +482,6 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The candidate poses depend on the part, not on the lean: made once.
   const std::vector<GraspTarget> poses = grasp_candidates(body, now, side, object, part, type);
   assert(std::is_sorted(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; }));
-  const int leans = may_lean ? kLeanCount : 1;
   for (int l = 0; l < kLeanCount; ++l) {
     BodyState state = now;
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
@@ -491,7 +490,6 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     leaned_states.push_back(std::move(state));
   }
   std::array<std::size_t, kLeanCount> cursor{};
-  for (int l = leans; l < kLeanCount; ++l) cursor[l] = poses.size();  // leans not to be tried
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
@@ -548,7 +546,6 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     check.relax(true);
     reachable = blocked_at = blocked_closing = blocked_pre = blocked_path = 0;
     cursor.fill(0);
-    for (int l = leans; l < kLeanCount; ++l) cursor[l] = poses.size();
     tried.clear();
     ik_failed.clear();
     planner_tries = 0;

@@ -32,6 +32,6 @@ struct ReachPlan {
 };
 
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance, bool may_lean = true);
+                     const GraspType& type, double approach_distance);
 
 }  // namespace prehend::detail

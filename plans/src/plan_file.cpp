@@ -300,7 +300,7 @@ class PlanParser {
     right.label = "right";
     left.label = "left";
     left.note.clear();
-    if (n.element == "grasp" || n.element == "reach") right.params["bimanual"] = left.params["bimanual"] = ParamValue{"true", 1.0, {}};
+    if (n.element == "grasp") right.params["bimanual"] = left.params["bimanual"] = ParamValue{"true", 1.0, {}};
     n.kind = PlanNode::Kind::Parallel;
     n.children = {right, left};
   }

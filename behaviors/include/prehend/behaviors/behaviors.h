@@ -26,9 +26,6 @@ class ReachBehavior : public Behavior {
     std::string type = "medium-wrap";
     double duration = 1.2;           ///< s
     double approach_distance = 0.08;  ///< m
-    /// One of two hands reaching at once: the trunk stays as it is (a lean
-    /// planned for one hand would move the other's shoulder off its plan).
-    bool bimanual = false;
   };
   explicit ReachBehavior(Params p) : Behavior("reach"), p_(std::move(p)) {}
   /// The pose chosen (after start).
