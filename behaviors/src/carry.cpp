@@ -342,12 +342,7 @@ JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<Dof
   detail::JointSpaceQuery query;
   query.start = from.head(nt);
   query.goal = rest.head(nt);
-  query.lower.resize(nt);
-  query.upper.resize(nt);
-  for (Eigen::Index k = 0; k < nt; ++k) {
-    query.lower[k] = body.dof_min(dofs[static_cast<std::size_t>(k)]);
-    query.upper[k] = body.dof_max(dofs[static_cast<std::size_t>(k)]);
-  }
+  query.limits_of(body, std::span<const DofId>(dofs).first(static_cast<std::size_t>(nt)));
   query.levers = levers.levers.head(nt);
   query.max_step = ctx.world.tolerance();
   Eigen::VectorXd x = from;

@@ -115,6 +115,15 @@ class ResolutionValidator : public ob::MotionValidator {
 
 }  // namespace
 
+void JointSpaceQuery::limits_of(const Body& body, std::span<const DofId> dofs) {
+  lower.resize(static_cast<Eigen::Index>(dofs.size()));
+  upper.resize(static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    lower[static_cast<Eigen::Index>(k)] = body.dof_min(dofs[k]);
+    upper[static_cast<Eigen::Index>(k)] = body.dof_max(dofs[k]);
+  }
+}
+
 HandLevers hand_sensor_levers(const Body& body, const BodyState& now, const Hand& hand, const std::vector<DofId>& spine,
                               bool fingers) {
   const Chain& arm = *hand.arm;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@
 namespace prehend::detail {
 
 struct JointSpaceQuery {
+  /// Sets lower and upper to the limits of `dofs` (the planned DOFs, in order).
+  void limits_of(const Body& body, std::span<const DofId> dofs);
+
   Eigen::VectorXd start, goal;  ///< one value per planned DOF (rad)
   Eigen::VectorXd lower, upper;  ///< the DOFs' limits
   /// Whether a posture (one value per planned DOF) is clear of the scene.

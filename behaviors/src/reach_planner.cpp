@@ -379,13 +379,9 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   JointSpaceQuery transport;
   transport.start = from;
   transport.goal = to;
-  transport.lower.resize(nt);
-  transport.upper.resize(nt);
-  for (Eigen::Index k = 0; k < nt; ++k) {
-    const DofId d = k < static_cast<Eigen::Index>(na) ? arm[k] : w.spine[k - na];
-    transport.lower[k] = w.body.dof_min(d);
-    transport.upper[k] = w.body.dof_max(d);
-  }
+  std::vector<DofId> transport_dofs = arm;
+  transport_dofs.insert(transport_dofs.end(), w.spine.begin(), w.spine.end());
+  transport.limits_of(w.body, transport_dofs);
   transport.levers = w.levers.head(nt);
   transport.groups.assign(static_cast<std::size_t>(nt), -1);
   transport.max_step = w.max_step;
