@@ -4,6 +4,7 @@ add_library(prehend_motor
   src/motor_control.cpp
   src/programs.cpp
   src/joint_path.cpp
+  src/finger_closing.cpp
 )
 add_library(prehend::motor ALIAS prehend_motor)
 target_include_directories(prehend_motor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

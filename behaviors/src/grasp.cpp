@@ -34,6 +34,10 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
   const Body& body = *ctx.actor.body;
   const HandPostures postures = hand_postures(body, p_.side, type_, hand.thumb_variant);
   fingers_.clear();
+  const SceneObject& object = ctx.scene.objects[object_];
+  const GraspPart* part = object.find_part(p_.part);
+  const bool slides = type_.reference == GraspReference::Pinch && part &&
+                      lower_than_fingertips(body, p_.side, object, *part);
   for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
     // The finger's sensors with the chain joint each is on (the tip: the last).
@@ -45,6 +49,9 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
                                      postures.closed.begin() + first_dof + chain.dofs.size());
     auto close = std::make_unique<CloseFingerProgram>("close " + chain.name, body, chain, closed, sensors, duration, object_);
     close->stop_on_neighbours(supports(ctx));
+    // A pinch's fingertips meet the table beside a thin part and slide
+    // along it onto its edges.
+    if (slides) close->slide_on_supports();
     fingers_.emplace_back(f, run(ctx, std::move(close)));
   }
 }

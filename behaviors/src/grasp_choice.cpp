@@ -87,6 +87,18 @@ PartSize measure(const Primitive& p) {
   return s;
 }
 
+// Whether a box's thinnest axis is within 30° of the vertical: a thin part
+// lying on something.
+bool lies_flat(const SceneObject& object, const GraspPart& part) {
+  const Primitive& p = part.primitive;
+  if (p.kind != PrimitiveKind::Box) return false;
+  int thinnest = 0;
+  for (int k = 1; k < 3; ++k)
+    if (p.half_extents[k] < p.half_extents[thinnest]) thinnest = k;
+  const Eigen::Matrix3d r = (object.world_from_object * part.object_from_part).linear();
+  return std::abs(r.col(thinnest).y()) > 0.866;
+}
+
 }  // namespace
 
 GraspChoiceConfig GraspChoiceConfig::parse(const std::string& xml, const std::string& file_name) {
@@ -173,9 +185,14 @@ GraspChoice choose_grasp(const SceneObject& object, const GraspPart& part, const
     return decide("thumb-index-pinch", "too small",
                   format_text("largest extent %.2f B < %.2f B: room for two fingers only", s.largest / B, c.pinch_max_length));
 
-  // Thin and flat (a card, a key): between the thumb and the index's side.
-  if (s.kind == "box" && s.thickness < c.flat_max_thickness * B)
-    return decide("lateral-pinch", "flat", format_text("thickness %.3f B < %.2f B", s.thickness / B, c.flat_max_thickness));
+  // Thin and flat (a card, a key): lying flat on something, pinched by its
+  // edges from above, the fingertips meeting the table beside it; held up or
+  // standing on edge, between the thumb and the index's side.
+  if (s.kind == "box" && s.thickness < c.flat_max_thickness * B) {
+    const std::string thin = format_text("thickness %.3f B < %.2f B", s.thickness / B, c.flat_max_thickness);
+    if (lies_flat(object, part)) return decide("thumb-index-pinch", "flat, lying", thin + ", lying flat: pinched by its edges");
+    return decide("lateral-pinch", "flat", thin);
+  }
 
   const bool power = task == GraspTask::Power || (task == GraspTask::Any && m >= c.power_mass);
   const std::string by_mass = task == GraspTask::Power       ? std::string("power: the task asks for it")

@@ -62,6 +62,12 @@ std::string GraspTarget::describe() const {
   return d;
 }
 
+bool lower_than_fingertips(const Body& body, char side, const SceneObject& object, const GraspPart& part) {
+  const Eigen::Matrix3d part_from_world = (object.world_from_object * part.object_from_part).linear().transpose();
+  const double height = 2.0 * support_distance(part.primitive, part_from_world * Eigen::Vector3d::UnitY());
+  return height < 2.0 * hand_sensor_layout(body, side)[3].radius;  // the thumb's tip
+}
+
 Eigen::Isometry3d palm_frame(const Body& body, char side) {
   const SensorDef palm = hand_sensor_layout(body, side).back();
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -289,6 +295,36 @@ std::vector<GraspTarget> pinch_candidates(const Body& body, const BodyState& sta
   const double half = support_distance(part.primitive, world_from_part.linear().transpose() * axis);
 
   std::vector<GraspTarget> out;
+  // A part lower than a fingertip is thick (a coin, a lid) cannot be
+  // pinched from the side without the fingertips meeting the table: it is
+  // pinched by its rim from above, the pinch axis level (both fingertips
+  // come down beside it), the hand tilted about that axis by up to 60°
+  // (most naturally 40°, the back of the hand outwards). The reach raises
+  // the pose until the fingertips rest on the table; closing, they slide
+  // along it onto the rim.
+  if (!lying && lower_than_fingertips(body, side, object, part)) {
+    const Eigen::Vector3d medial = state.world_from_body.linear() * Eigen::Vector3d(side == 'l' ? -1.0 : 1.0, 0, 0);
+    const Eigen::Vector3d u = horizontal, v = up.cross(horizontal);
+    for (int i = 0; i < 24; ++i) {
+      const double theta = i * 15.0 * kDeg;
+      const Eigen::Vector3d p = std::cos(theta) * u + std::sin(theta) * v;  // thumb -> index, level
+      for (double tilt : {40.0, 20.0, 60.0, 0.0}) {
+        for (double sign : {1.0, -1.0}) {
+          if (tilt == 0.0 && sign < 0) continue;
+          const Eigen::Vector3d approach = std::cos(tilt * kDeg) * -up + sign * std::sin(tilt * kDeg) * up.cross(p);
+          GraspTarget t;
+          t.wrist_from_tool = wrist_from_tool;
+          t.world_from_tool = pinch_frame(p, approach, centre);
+          t.approach = approach;
+          t.cost = 0.005 * std::abs(tilt - 40.0) + 0.3 * (1.0 - p.dot(horizontal)) + (approach.dot(medial) < 0 ? 0.1 : 0.0);
+          t.pinch = true;
+          t.across = p;
+          out.push_back(std::move(t));
+        }
+      }
+    }
+    return most_natural_first(std::move(out));
+  }
   const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
   for (int i = 0; i < 24; ++i) {
     const double theta = i * 15.0 * kDeg;

@@ -16,6 +16,7 @@
 #include "hand_support.h"
 #include "motion_planner.h"
 #include "prehend/engine/arm_ik.h"
+#include "prehend/motor/finger_closing.h"
 
 namespace prehend::detail {
 
@@ -23,6 +24,8 @@ namespace {
 
 constexpr double kMaxStandoff = 0.03;  // m: farther, the fingers no longer reach round the part
 constexpr double kMaxRise = 0.03;      // m a grasp pose may rise off a support it sinks into
+constexpr int kClosingSteps = 16;          // steps of the sliding closing check (the grasp takes about 100)
+constexpr int kStraightClosingSteps = 12;  // steps of the straight one
 
 // Checks postures of the hand against the scene without moving anything:
 // clear when no sensor is deeper than the tolerance in anything and none
@@ -87,12 +90,12 @@ class ClearanceCheck {
   }
 
   /// Closes each of the type's active fingers alone from `preshape` towards
-  /// `closed` along a straight path in joint space, as the grasp will (paper
-  /// 002 §3.3, simplified): true when they meet the target before anything
-  /// else stops them (the table under a handle lying on it). A pinch needs
-  /// thumb and index; a wrap every active finger, opposed by the thumb or
-  /// the palm (stricter than what the grasp calls held: a wrap on two
-  /// fingers holds, but is not the grasp to plan for).
+  /// `closed` (finger_reaches): true when they meet the target before
+  /// anything else stops them (the table under a handle lying on it, a
+  /// finger touching a neighbour). A pinch needs thumb and index; a wrap
+  /// every active finger, opposed by the thumb or the palm (stricter than
+  /// what the grasp calls held: a wrap on two fingers holds, but is not the
+  /// grasp to plan for).
   bool closes_on_target(const Eigen::VectorXd& q, const std::vector<double>& preshape,
                         const std::vector<double>& closed, const GraspType& type) {
     last_q_.resize(0);  // the scratch body is posed anew here
@@ -103,28 +106,7 @@ class ClearanceCheck {
     forward_kinematics(*ctx_.actor.body, scratch_);
     for (int f : type.active_fingers) {
       if (f != 1) ++other_fingers;
-      const std::size_t first = detail::finger_first_dof(hand_, f);
-      const std::size_t count = hand_.fingers[f - 1]->dofs.size();
-      const std::array<SensorId, 4> finger_sensors = detail::finger_sensors(hand_, f);
-      const JointId base = hand_.fingers[f - 1]->joints.front();
-      bool reached = false, stopped = false;
-      constexpr int kSteps = 12;
-      for (int step = 1; step <= kSteps && !reached && !stopped; ++step) {
-        const double t = double(step) / kSteps;
-        for (std::size_t i = first; i < first + count; ++i)
-          scratch_.q[fingers_[i]] = preshape[i] + t * (closed[i] - preshape[i]);
-        ctx_.actor.body->constrain(scratch_.q);  // the next step sets this finger's values anew
-        update_subtree(*ctx_.actor.body, base, scratch_);  // only this finger moved
-        ctx_.world.query(finger_sensors, scratch_, contacts_);
-        for (const SensorContact& c : contacts_) {
-          if (c.object == target_) reached = true;
-          // Stopped by anything too deep, and by touching a neighbour at
-          // all: a finger on the can beside the glass would drag over it.
-          else if (c.state == ContactState::Collide || !ctx_.scene.objects[c.object].support) stopped = true;
-        }
-      }
-      for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
-      update_subtree(*ctx_.actor.body, base, scratch_);
+      const bool reached = finger_reaches(f, preshape, closed);
       if (reached && f == 1) thumb = true;
       else if (reached) ++reached_fingers;
     }
@@ -148,8 +130,84 @@ class ClearanceCheck {
 
   /// Accept wraps that close on fewer than all their fingers (see closes_on_target).
   void relax(bool relaxed) { relaxed_ = relaxed; }
+  /// Closing fingers slide along the supports (GraspBehavior: a pinch of a
+  /// part lower than the fingertips).
+  void slide_on_supports(bool slides) { slides_ = slides; }
 
  private:
+  // Whether finger f, closed alone from the pre-shape with the rest of the
+  // scratch body as it is, meets the target before a neighbour or the
+  // support stops it. Fingers that slide along the support close as the
+  // grasp closes them (FingerClosing). The others close along the straight
+  // path in joint space, stopped by anything too deep: a simplification of
+  // the grasp, which leads with the proximal joint and closes again after
+  // drawing the palm in, kept because the grasps of every type on the
+  // synthesised and scenario tasks were chosen with it (docs/scenarios.md
+  // lists where it and the grasp disagree).
+  bool finger_reaches(int f, const std::vector<double>& preshape, const std::vector<double>& closed) {
+    const Body& body = *ctx_.actor.body;
+    const std::size_t first = detail::finger_first_dof(hand_, f);
+    const Chain& chain = *hand_.fingers[f - 1];
+    const std::size_t count = chain.dofs.size();
+    const std::array<SensorId, 4> finger_sensors = detail::finger_sensors(hand_, f);
+    auto pose_finger = [&](std::span<const double> values) {
+      for (std::size_t i = 0; i < count; ++i) scratch_.q[fingers_[first + i]] = values[i];
+      body.constrain(scratch_.q);  // the next step sets this finger's values anew
+      update_subtree(body, chain.joints.front(), scratch_);  // only this finger moved
+      ctx_.world.query(finger_sensors, scratch_, contacts_);
+    };
+    bool reached = false, stopped = false;
+    std::vector<double> values(count);
+    if (!slides_) {
+      for (int step = 1; step <= kStraightClosingSteps && !reached && !stopped; ++step) {
+        const double t = double(step) / kStraightClosingSteps;
+        for (std::size_t i = 0; i < count; ++i)
+          values[i] = preshape[first + i] + t * (closed[first + i] - preshape[first + i]);
+        pose_finger(values);
+        for (const SensorContact& c : contacts_) {
+          if (c.object == target_) reached = true;
+          else if (c.state == ContactState::Collide || !ctx_.scene.objects[c.object].support) stopped = true;
+        }
+      }
+    } else {
+      std::vector<int> joint_of;
+      for (DofId d : chain.dofs)
+        joint_of.push_back(static_cast<int>(std::find(chain.joints.begin(), chain.joints.end(), body.dof_joint(d)) -
+                                            chain.joints.begin()));
+      FingerClosing closing(std::vector<double>(preshape.begin() + first, preshape.begin() + first + count),
+                            std::vector<double>(closed.begin() + first, closed.begin() + first + count),
+                            std::move(joint_of), static_cast<int>(chain.joints.size()));
+      closing.slide_on_supports();
+      auto depth_at = [&](std::span<const double> v) {
+        pose_finger(v);
+        FingerClosing::Depth depth = FingerClosing::Depth::Within;
+        for (const SensorContact& c : contacts_) {
+          if (c.state != ContactState::Collide) continue;
+          if (!ctx_.scene.objects[c.object].support) return FingerClosing::Depth::TooDeep;
+          depth = FingerClosing::Depth::IntoSupport;
+        }
+        return depth;
+      };
+      static constexpr int kSensorJoint[] = {0, 1, 2, 2};  // the chain joint each sensor is on (grasp.cpp)
+      while (!reached && !stopped && closing.advance(1.0 / kClosingSteps, depth_at)) {
+        closing.values(values);
+        pose_finger(values);
+        for (const SensorContact& c : contacts_) {
+          const auto sensor = std::find(finger_sensors.begin(), finger_sensors.end(), c.sensor) - finger_sensors.begin();
+          if (c.object == target_) {
+            reached = true;
+            closing.stop_through(kSensorJoint[sensor]);
+          } else if (!ctx_.scene.objects[c.object].support) {
+            stopped = true;  // a finger touching a neighbour would drag over it
+          }
+        }
+      }
+    }
+    for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
+    update_subtree(body, chain.joints.front(), scratch_);
+    return reached;
+  }
+
   BehaviorContext& ctx_;
   const Hand& hand_;
   ObjectId target_;
@@ -160,6 +218,7 @@ class ClearanceCheck {
   double support_depth_ = 0.0;
   Eigen::VectorXd last_q_;  // what pose() was last given
   bool relaxed_ = false;
+  bool slides_ = false;
 };
 
 Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double u) {
@@ -436,6 +495,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   const std::vector<DofId> finger_dofs = detail::finger_dofs(hand);
   for (DofId d : finger_dofs) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
+  const bool flat_pinch = type.reference == GraspReference::Pinch && lower_than_fingertips(body, side, object, part);
+  check.slide_on_supports(flat_pinch);
   IkOptions start;
   start.max_attempts = 3;
   // A candidate pose is first tried from the current posture alone: of the
@@ -590,6 +651,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       struct Attempt {
         int variant = -1;
         bool part_in_way = false, reached = true;
+        bool clear = false;          // some variant was clear of the scene (its fingers did not close on the part)
         double support_depth = 0.0;  // the least any variant sank into a support, when that alone blocked it
         double rise = 0.0;           // m the pose was raised off the support
         Eigen::VectorXd q;
@@ -623,6 +685,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
               a.support_depth = check.support_depth();
             if (b != ClearanceCheck::Blocker::None) continue;
             clear_somewhere = true;
+            a.clear = true;
             if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) a.variant = o * thumbs + t;
           }
           if (!in_way_here) break;
@@ -642,6 +705,15 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
           Attempt higher = attempt_at(standoff, rise);
           if (!higher.reached) break;
           a = std::move(higher);
+        }
+        // A pinch of a flat part clear, but a finger closing along the
+        // support does not get onto it (a fingertip pressed on the table
+        // beside a coin): a little higher, the fingertips come down onto its
+        // rim as they close.
+        for (double more : {0.002, 0.004, 0.006}) {
+          if (!flat_pinch || !a.reached || a.variant >= 0 || !a.clear || a.part_in_way) break;
+          Attempt higher = attempt_at(standoff, a.rise + more);
+          if (higher.reached && higher.variant >= 0) return higher;
         }
         return a;
       };

@@ -323,68 +323,28 @@ CloseFingerProgram::CloseFingerProgram(std::string name, const Body& body, const
 }
 
 void CloseFingerProgram::start(const MotorContext& ctx) {
-  open_.resize(dofs_.size());
-  for (std::size_t k = 0; k < dofs_.size(); ++k) open_[k] = ctx.state.q[dofs_[k]];
-  c_.assign(finger_.joints.size(), 0.0);
-  frozen_.assign(finger_.joints.size(), false);
-  trial_.resize(dofs_.size());
+  std::vector<double> open(dofs_.size());
+  for (std::size_t k = 0; k < dofs_.size(); ++k) open[k] = ctx.state.q[dofs_[k]];
+  closing_.emplace(std::move(open), closed_, joint_of_, static_cast<int>(finger_.joints.size()));
+  if (slides_) closing_->slide_on_supports();
   scratch_ = ctx.state;
   sense(ctx);  // already touching?
 }
 
-void CloseFingerProgram::pose_at(const std::vector<double>& c, std::span<double> out) const {
-  for (std::size_t i = 0; i < dofs_.size(); ++i) out[i] = open_[i] + c[joint_of_[i]] * (closed_[i] - open_[i]);
-}
-
-bool CloseFingerProgram::collides(const MotorContext& ctx, std::span<const double> values) {
+FingerClosing::Depth CloseFingerProgram::depth_at(const MotorContext& ctx, std::span<const double> values) {
   scratch_.q = ctx.state.q;
   for (std::size_t i = 0; i < dofs_.size(); ++i) scratch_.q[dofs_[i]] = values[i];
   body_.constrain(scratch_.q);
-  return any_too_deep(ctx, finger_.joints.front(), sensor_ids_, scratch_, query_);
+  if (!any_too_deep(ctx, finger_.joints.front(), sensor_ids_, scratch_, query_)) return FingerClosing::Depth::Within;
+  for (const SensorContact& c : query_)
+    if (c.state == ContactState::Collide && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end())
+      return FingerClosing::Depth::TooDeep;
+  return FingerClosing::Depth::IntoSupport;
 }
 
 void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targets) {
-  const double step = ctx.dt / duration_;
-  std::vector<double>& next = next_;
-  next = c_;
-  bool moving = false;
-  for (std::size_t j = 0; j < c_.size(); ++j)
-    if (!frozen_[j] && c_[j] < 1.0) {
-      next[j] = std::min(1.0, c_[j] + step * rate(j));
-      moving = true;
-    }
-  if (!moving) {
-    pose_at(c_, targets);
-    finish();
-    return;
-  }
-  pose_at(next, trial_);
-  if (collides(ctx, trial_)) {
-    // Dichotomy (paper 001 §4.3): the largest part of the step that keeps
-    // every sensor within the tolerance.
-    double lo = 0.0, hi = 1.0;
-    for (int it = 0; it < 10; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      for (std::size_t j = 0; j < c_.size(); ++j) next[j] = c_[j] + mid * (std::max(next_full(j, step), c_[j]) - c_[j]);
-      pose_at(next, trial_);
-      (collides(ctx, trial_) ? hi : lo) = mid;
-    }
-    for (std::size_t j = 0; j < c_.size(); ++j) next[j] = c_[j] + lo * (next_full(j, step) - c_[j]);
-    // What remains would go too deep: the moving joints stop here.
-    for (std::size_t j = 0; j < c_.size(); ++j)
-      if (!frozen_[j] && c_[j] < 1.0) frozen_[j] = true;
-  }
-  c_ = next;
-  pose_at(c_, targets);
-}
-
-// The proximal joint leads (paper 002 §3.3's natural closing: the finger
-// rolls onto the object from its base), so proximal segments meet a round
-// object before the tip and the distal joints wrap on round it.
-double CloseFingerProgram::rate(std::size_t j) const { return j == 0 ? 1.6 : 1.0; }
-
-double CloseFingerProgram::next_full(std::size_t j, double step) const {
-  return (!frozen_[j] && c_[j] < 1.0) ? std::min(1.0, c_[j] + step * rate(j)) : c_[j];
+  if (!closing_->advance(ctx.dt / duration_, [&](std::span<const double> v) { return depth_at(ctx, v); })) finish();
+  closing_->values(targets);
 }
 
 void CloseFingerProgram::sense(const MotorContext& ctx) {
@@ -395,13 +355,13 @@ void CloseFingerProgram::sense(const MotorContext& ctx) {
       if (target_ >= 0 && c.object != target_) {
         // A neighbour (not a support) stops the segment as the target does.
         if (stop_on_neighbours_ && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end())
-          for (int j = 0; j <= joint; ++j) frozen_[j] = true;
+          closing_->stop_through(joint);
         continue;
       }
       touched_ = true;
       if (std::find(touching_.begin(), touching_.end(), c.object) == touching_.end()) touching_.push_back(c.object);
       // The touching segment and everything proximal to it stop.
-      for (int j = 0; j <= joint; ++j) frozen_[j] = true;
+      closing_->stop_through(joint);
     }
   }
 }

@@ -181,10 +181,7 @@ using Clock = std::chrono::steady_clock;
 // into 'counter' at 7.20 s"), or empty. A run with one is not a success
 // (paper 002 §4.3: reaches but collides).
 std::string deepest_breach(const CollisionWorld& world, double time) {
-  // Deeper than the tolerance by more than a micrometre, the slack the motor
-  // programs' own look-ahead allows (a finger bisected onto the table rests
-  // at the tolerance itself).
-  double deepest = world.tolerance() + 1e-6;
+  double deepest = world.tolerance() + kBreachSlack;
   std::string what, into;
   for (const SensorContact& c : world.contacts())
     if (c.state == ContactState::Collide && c.depth > deepest) {

@@ -60,6 +60,7 @@ TEST(GraspChoice, TableOfObjects) {
       variant("big jar", 1.2, Primitive::cylinder(0.05, 0.15)),
       variant("water jug", 8.0, Primitive::cylinder(0.075, 0.25)),
       variant("crate", 40.0, Primitive::box({0.5, 0.3, 0.4})),
+      variant("card on edge", 0.005, Primitive::box({0.0856, 0.054, 0.00076})),
   };
   auto find = [&](const std::string& name) -> const SceneObject& {
     for (const Scene* s : {&kitchen, &workshop})
@@ -82,7 +83,7 @@ TEST(GraspChoice, TableOfObjects) {
       {"hammer", "handle", kMedium, "small-diameter-wrap", false, "power, thin"},
       {"hammer", "head", kMedium, "small-diameter-wrap", false, "power, thin"},
       {"racket", "handle", kMedium, "small-diameter-wrap", false, "power, thin"},
-      {"card", "whole", kMedium, "lateral-pinch", false, "flat"},
+      {"card", "whole", kMedium, "thumb-index-pinch", false, "flat, lying"},
       {"panel", "button", kMedium, "button-press", false, "fixed, small"},
       {"table", "top", kMedium, "platform-push", false, "fixed"},
       {"large_ball", "whole", kSmall, "power-sphere", true, "too large"},
@@ -107,6 +108,7 @@ TEST(GraspChoice, TableOfObjects) {
       {"big jar", "whole", kMedium, "large-diameter-wrap", false, "power, thick"},
       {"water jug", "whole", kMedium, "large-diameter-wrap", true, "too heavy"},
       {"crate", "whole", kMedium, "platform-push", false, "fixed"},
+      {"card on edge", "whole", kMedium, "lateral-pinch", false, "flat"},
   };
   std::printf("%-18s %-7s %-6s %-22s %-10s %s\n", "object", "part", "hand", "type", "hands", "reason");
   int distinct_types = 0;
@@ -204,7 +206,7 @@ TEST(GraspChoice, PlansUseTheChoice) {
   // Bob's hand (194 mm) holds the 25 cm ball alone; the 189 mm hand of the table above needs two.
   EXPECT_EQ(take_note("<take object=\"large_ball\"/>").children.front().kind, PlanNode::Kind::Behavior);
   const PlanNode card = take_note("<take object=\"card\"/>");
-  EXPECT_EQ(card.children.front().param("type").text, "lateral-pinch");
+  EXPECT_EQ(card.children.front().param("type").text, "thumb-index-pinch") << "lying flat: pinched by its edges";
   const PlanNode alias = take_note("<take object=\"hammer\" part=\"handle\" type=\"cylindrical\"/>");
   EXPECT_EQ(alias.children.front().param("type").text, "medium-wrap") << "an alias becomes the taxonomy's name";
   try {

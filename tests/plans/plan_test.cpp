@@ -254,7 +254,7 @@ TEST(Examples, MoveTheGlassAndPutItDown) {
   EXPECT_GT(tilt(1, 1), std::cos(10.0 * 3.14159265358979 / 180.0));
   const double rim = 0.036 * std::sqrt(1.0 - tilt(1, 1) * tilt(1, 1));  // how far the rim's lowest point is below the origin
   EXPECT_NEAR(end.y() - rim, 0.90, 0.001);
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
@@ -266,7 +266,7 @@ TEST_P(ExamplePlans, SucceedWithoutPenetrationOrLimitViolations) {
   ASSERT_TRUE(r.success) << r.failure;
   ASSERT_FALSE(r.grasps.empty());
   EXPECT_GE(r.grasps[0].touching_fingers.size(), 4u);
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
@@ -307,7 +307,28 @@ INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
                          ::testing::Values("take_glass.xml", "move_glass.xml", "pinch_pen.xml", "take_ball.xml",
                                            "take_bottle.xml", "take_hammer.xml", "take_mug.xml", "carry_box.xml",
                                            "press_button.xml", "take_glass_clutter.xml", "take_flashlight.xml",
-                                           "mug_then_glass.xml"));
+                                           "mug_then_glass.xml", "take_coin.xml"));
+
+// A coin and a key lying flat on the desk, lower than a fingertip is thick:
+// thumb and index come down beside them onto the desk and slide onto the
+// edges, never deeper than the tolerance.
+TEST(Examples, ACoinAndAKeyArePinchedFromTheDesk) {
+  for (const char* object : {"coin", "key"}) {
+    SCOPED_TRACE(object);
+    const Plan plan = parse_plan(std::string("<plan version=\"1\" scene=\"../assets/scenes/desk_coin.xml\" time_limit=\"10s\">"
+                                        "<take object=\"") + object + "\" height=\"8cm\"/></plan>",
+                                 "t.xml", kExamples);
+    const RunResult r = run_plan(plan);
+    ASSERT_TRUE(r.success) << r.failure;
+    ASSERT_EQ(r.grasps.size(), 1u);
+    EXPECT_EQ(r.grasps[0].type, "thumb-index-pinch") << "lying flat, pinched by its edges";
+    EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));
+    EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+    const ObjectId id = static_cast<ObjectId>(plan.scene.find_object(object) - plan.scene.objects.data());
+    EXPECT_NEAR(r.recording.frames.back().objects[id].translation().y() - r.recording.frames.front().objects[id].translation().y(),
+                0.08, 0.01);  // lifted 8 cm
+  }
+}
 
 TEST(Examples, TheBallIsHeldInForceClosure) {
   const Plan plan = load_plan(kExamples + "/take_ball.xml");
@@ -338,7 +359,7 @@ TEST(Examples, TakeTheHammerByItsHandle) {
       EXPECT_LT(c.contact.point.z(), 0.12) << c.sensor << " is over the bench, not past its edge";
     }
   }
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
   const double lifted = r.recording.frames.back().objects[1].translation().y() - hammer.translation().y();
   EXPECT_NEAR(lifted, 0.10, 0.01);
@@ -365,7 +386,7 @@ TEST(Examples, PinchThePen) {
   EXPECT_EQ(r.grasps[0].type, "thumb-index-pinch");
   EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));  // thumb and index only
   for (const GraspContact& c : r.grasps[0].contacts) EXPECT_NE(c.finger, 0) << "the palm must not touch in a pinch";
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
   EXPECT_NEAR(r.recording.frames.back().objects[4].translation().y() - r.recording.frames.front().objects[4].translation().y(),
               0.08, 0.01);  // lifted 8 cm
@@ -384,7 +405,7 @@ TEST(Examples, CarryTheBoxWithBothHands) {
   for (const RecordedFrame& f : r.recording.frames) highest = std::max(highest, f.objects[1].translation().y());
   EXPECT_NEAR(highest - 1.075, 0.08, 0.01);                                     // lifted 8 cm
   EXPECT_NEAR(r.recording.frames.back().objects[1].translation().y(), 1.075, 0.002);  // and set down again
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   EXPECT_EQ(r.recording.limit_violations(r.body), 0);
 }
 
@@ -399,7 +420,7 @@ TEST(Examples, TakeTheGlassBehindTheBox) {
   EXPECT_NE(r.behaviors.at(0).detail.find("round what was in the way"), std::string::npos) << r.behaviors.at(0).detail;
   ASSERT_EQ(r.grasps.size(), 1u);
   EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2, 3, 4, 5}));
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + 1e-6);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
   const RunResult again = run_plan(plan);
   ASSERT_EQ(again.recording.frames.size(), r.recording.frames.size());
   for (std::size_t i = 0; i < r.recording.frames.size(); ++i)
@@ -415,7 +436,7 @@ TEST(Examples, TheMugThenTheGlassWithOneHand) {
   ASSERT_EQ(r.grasps.size(), 2u);
   EXPECT_EQ(r.grasps[0].object, "mug");
   EXPECT_EQ(r.grasps[1].object, "glass");
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + 1e-6);
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
 }
 
 // A run that drives a hand into the scene is a failure, named with the

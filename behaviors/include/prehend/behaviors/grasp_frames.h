@@ -42,6 +42,11 @@ Eigen::Isometry3d palm_frame(const Body& body, char side);
 /// The way the palm faces, in the wrist's frame: +X for the right hand, -X for the left.
 inline Eigen::Vector3d palm_normal(char side) { return Eigen::Vector3d(side == 'l' ? -1.0 : 1.0, 0.0, 0.0); }
 
+/// Whether a part standing or lying on a support is lower than the hand's
+/// fingertips are thick (a coin, a key, a card): pinched by its edges, the
+/// fingertips meet the support beside it and slide along it.
+bool lower_than_fingertips(const Body& body, char side, const SceneObject& object, const GraspPart& part);
+
 /// Candidate grasp poses for a part, most natural first.
 std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
                                           const SceneObject& object, const GraspPart& part, const GraspType& type);

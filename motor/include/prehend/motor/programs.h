@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "prehend/engine/arm_ik.h"
+#include "prehend/motor/finger_closing.h"
 #include "prehend/motor/joint_path.h"
 #include "prehend/motor/motor_program.h"
 
@@ -187,9 +188,8 @@ class CloseFingerProgram : public MotorProgram {
   /// chain DOF) over `duration`. `sensors` are the finger's sensor ids with
   /// the chain joint each belongs to (index into finger.joints). When a
   /// sensor touches anything, the joints up to its segment stop and the
-  /// distal ones go on; a step that would put a sensor deeper than the
-  /// tolerance is shortened by bisection (paper 001 §4.3 dichotomy), so no
-  /// segment ends inside an object deeper than the tolerance.
+  /// distal ones go on; no segment goes deeper than the tolerance into
+  /// anything (FingerClosing says how).
   /// Only touching `target` (or anything, when -1) stops joints; other
   /// objects (the table under a pinched pen) only bound the closing.
   CloseFingerProgram(std::string name, const Body& body, const Chain& finger, std::vector<double> closed,
@@ -206,34 +206,34 @@ class CloseFingerProgram : public MotorProgram {
     supports_ = std::move(supports);
     stop_on_neighbours_ = true;
   }
+  /// A fingertip pressed on a support slides along it instead of stopping
+  /// (FingerClosing::slide_on_supports): the supports are those given to
+  /// stop_on_neighbours().
+  void slide_on_supports() { slides_ = true; }
   /// True when one of its sensors touched something.
   bool touched() const { return touched_; }
   /// Objects its sensors touch (after the last pass).
   const std::vector<ObjectId>& touching() const { return touching_; }
 
  private:
-  void pose_at(const std::vector<double>& c, std::span<double> out) const;
-  bool collides(const MotorContext& ctx, std::span<const double> values);
-  double next_full(std::size_t joint, double step) const;
-  double rate(std::size_t joint) const;
+  FingerClosing::Depth depth_at(const MotorContext& ctx, std::span<const double> values);
 
   const Body& body_;
   const Chain& finger_;
   std::vector<int> joint_of_;    // chain joint index of each DOF
-  std::vector<double> open_, closed_;
+  std::vector<double> closed_;
   std::vector<std::pair<SensorId, int>> sensors_;
   std::vector<SensorId> sensor_ids_;
   double duration_;
   ObjectId target_;
-  std::vector<double> c_, next_;  // closing parameter per chain joint, 0..1
-  std::vector<bool> frozen_;     // per chain joint
+  std::optional<FingerClosing> closing_;
   std::vector<ObjectId> supports_;
   bool stop_on_neighbours_ = false;
+  bool slides_ = false;
   bool touched_ = false;
   std::vector<ObjectId> touching_;
   BodyState scratch_;
   std::vector<SensorContact> query_;
-  std::vector<double> trial_;
 };
 
 class HoldProgram : public MotorProgram {

@@ -13,6 +13,12 @@
 
 namespace prehend {
 
+/// How far past the contact tolerance a sensor or held object may be before
+/// the run fails (m): the motor programs bisect their steps onto the
+/// tolerance itself, and a finger resting there may be carried a few
+/// floating-point ulps further.
+inline constexpr double kBreachSlack = 1e-6;
+
 struct BehaviorReport {
   std::string path;  ///< "plan/take[glass]/reach"
   std::string type;
