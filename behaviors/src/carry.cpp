@@ -77,16 +77,23 @@ bool follows_straightening(const BehaviorContext& ctx, const Hand& hand, const s
   return true;
 }
 
-// Whether a posture of `dofs` (the rest of the body as now) keeps the hand's
-// sensors clear: none deeper than half the tolerance in anything, or than it
-// is now (a hand that let go of the mug may still touch it; a finger resting
-// on the table under a lifted glass).
+// Whether a posture of `dofs` (the rest of the body as now) keeps the hand
+// and what it holds clear: no sensor and no held object deeper than half the
+// tolerance in anything, or than it is now (a hand that let go of the mug
+// may still touch it; a finger resting on the table under a lifted glass;
+// the glass standing on the table it is lifted from). The fingers on the
+// held object move with it and are not checked against it.
 class HandPathCheck {
  public:
   HandPathCheck(const BehaviorContext& ctx, const Hand& hand, std::vector<DofId> dofs)
-      : ctx_(ctx), dofs_(std::move(dofs)), sensors_(ctx.actor.sensors(hand)), scratch_(*ctx.actor.state) {
+      : ctx_(ctx), dofs_(std::move(dofs)), sensors_(ctx.actor.sensors(hand)), held_(hand.held.value_or(-1)),
+        scratch_(*ctx.actor.state) {
     ctx.world.query(sensors_, *ctx.actor.state, contacts_);
     for (const SensorContact& c : contacts_) allowed_.push_back({c.sensor, c.object, c.depth});
+    if (held_ >= 0) {
+      ctx.world.query_held(held_, *ctx.actor.state, held_contacts_);
+      for (const ObjectContact& c : held_contacts_) allowed_.push_back({kHeld, c.other, c.depth});
+    }
   }
   bool operator()(const Eigen::VectorXd& x) {
     const Body& body = *ctx_.actor.body;
@@ -95,26 +102,39 @@ class HandPathCheck {
     body.constrain(scratch_.q);
     forward_kinematics(body, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
-    for (const SensorContact& c : contacts_) {
-      double limit = 0.5 * ctx_.world.tolerance();
-      for (const Allowed& a : allowed_)
-        if (a.sensor == c.sensor && a.object == c.object) limit = std::max(limit, a.depth);
-      if (c.depth > limit + 1e-6) return false;
+    for (const SensorContact& c : contacts_)
+      if (c.object != held_ && c.depth > limit(c.sensor, c.object)) return false;
+    if (held_ >= 0) {
+      ctx_.world.query_held(held_, scratch_, held_contacts_);
+      for (const ObjectContact& c : held_contacts_)
+        if (c.depth > limit(kHeld, c.other)) return false;
     }
     return true;
   }
 
  private:
+  static constexpr SensorId kHeld = -1;  // the held object, in allowed_
   struct Allowed {
     SensorId sensor;
     ObjectId object;
     double depth;
   };
+  // Half the tolerance, or a tenth of a millimetre deeper than it is now
+  // (the postures between two samples of the path bow off the line by
+  // micrometres), never past the tolerance.
+  double limit(SensorId sensor, ObjectId object) const {
+    double limit = 0.5 * ctx_.world.tolerance();
+    for (const Allowed& a : allowed_)
+      if (a.sensor == sensor && a.object == object) limit = std::max(limit, std::min(a.depth + 1e-4, ctx_.world.tolerance()));
+    return limit;
+  }
   const BehaviorContext& ctx_;
   std::vector<DofId> dofs_;
   std::vector<SensorId> sensors_;
+  ObjectId held_;
   BodyState scratch_;
   std::vector<SensorContact> contacts_;
+  std::vector<ObjectContact> held_contacts_;
   std::vector<Allowed> allowed_;
 };
 
@@ -132,6 +152,10 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
   const ArmIk ik(body, *hand.arm);
   IkOptions track, tilt;
   track.max_attempts = 1;
+  // No pull towards the comfortable posture: each sample stays next to the
+  // last in joint space, so that the postures between them (what the
+  // program passes through) keep the hand on the line too.
+  track.posture_gain = 0.0;
   tilt = track;
   tilt.orientation_weight = 0.1 * track.orientation_weight;
   tilt.orientation_tolerance = 10.0 * detail::kDeg;

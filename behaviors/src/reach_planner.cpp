@@ -15,6 +15,7 @@
 
 #include "hand_support.h"
 #include "motion_planner.h"
+#include "prehend/behaviors/behaviors.h"
 #include "prehend/engine/arm_ik.h"
 #include "prehend/motor/finger_closing.h"
 
@@ -24,7 +25,6 @@ namespace {
 
 constexpr double kMaxStandoff = 0.03;  // m: farther, the fingers no longer reach round the part
 constexpr double kMaxRise = 0.03;      // m a grasp pose may rise off a support it sinks into
-constexpr int kClosingSteps = 16;          // steps of the sliding closing check (the grasp takes about 100)
 constexpr int kStraightClosingSteps = 12;  // steps of the straight one
 
 // Checks postures of the hand against the scene without moving anything:
@@ -182,14 +182,18 @@ class ClearanceCheck {
         pose_finger(v);
         FingerClosing::Depth depth = FingerClosing::Depth::Within;
         for (const SensorContact& c : contacts_) {
+          // As the grasp: into anything to the tolerance.
           if (c.state != ContactState::Collide) continue;
-          if (!ctx_.scene.objects[c.object].support) return FingerClosing::Depth::TooDeep;
+          if (c.object == target_ || !ctx_.scene.objects[c.object].support) return FingerClosing::Depth::TooDeep;
           depth = FingerClosing::Depth::IntoSupport;
         }
         return depth;
       };
       static constexpr int kSensorJoint[] = {0, 1, 2, 2};  // the chain joint each sensor is on (grasp.cpp)
-      while (!reached && !stopped && closing.advance(1.0 / kClosingSteps, depth_at)) {
+      // In the grasp's own steps: a fingertip sliding onto a 2 mm rim
+      // gets there or not by fractions of a millimetre.
+      const double step = ctx_.dt / GraspBehavior::Params{}.duration;
+      while (!reached && !stopped && closing.advance(step, depth_at)) {
         closing.values(values);
         pose_finger(values);
         for (const SensorContact& c : contacts_) {

@@ -602,4 +602,46 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
             [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); });
 }
 
+void CollisionWorld::query_held(ObjectId held, const BodyState& state, std::vector<ObjectContact>& out) const {
+  out.clear();
+  const Attachment& a = attachments_.at(held);
+  if (!a.active) return;
+  btCollisionObject& proxy = impl_->objects[held]->proxy;
+  const btTransform saved = proxy.getWorldTransform();
+  proxy.setWorldTransform(bt(state.world_from_joint[a.joint] * a.joint_from_object));
+  // The deepest point against each object, as detect() keeps from a manifold.
+  struct Deepest : btCollisionWorld::ContactResultCallback {
+    const btCollisionObject* self = nullptr;
+    double tolerance = 0.0;
+    ObjectId held = -1;
+    std::vector<ObjectContact>* out = nullptr;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                             const btCollisionObjectWrapper* w1, int, int) override {
+      const double depth = -double(cp.getDistance());
+      if (depth < 0.0) return 0;
+      const bool self_is_0 = w0->getCollisionObject() == self;
+      const btCollisionObject* other = self_is_0 ? w1->getCollisionObject() : w0->getCollisionObject();
+      const Eigen::Vector3d into = self_is_0 ? eig(-cp.m_normalWorldOnB) : eig(cp.m_normalWorldOnB);
+      const Eigen::Vector3d point = self_is_0 ? eig(cp.getPositionWorldOnB()) : eig(cp.getPositionWorldOnA());
+      const ObjectId id = other->getUserIndex2();
+      for (ObjectContact& c : *out)
+        if (c.other == id) {
+          if (depth > c.depth) c = {held, id, depth > tolerance ? ContactState::Collide : ContactState::Contact, point, into.normalized(), depth};
+          return 0;
+        }
+      out->push_back({held, id, depth > tolerance ? ContactState::Collide : ContactState::Contact, point, into.normalized(), depth});
+      return 0;
+    }
+  } deepest;
+  deepest.self = &proxy;
+  deepest.tolerance = tolerance_;
+  deepest.held = held;
+  deepest.out = &out;
+  deepest.m_collisionFilterGroup = kHeldProxy;
+  deepest.m_collisionFilterMask = kObject;
+  impl_->world.contactTest(&proxy, deepest);
+  proxy.setWorldTransform(saved);
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.other < y.other; });
+}
+
 }  // namespace prehend

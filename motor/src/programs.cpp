@@ -44,6 +44,23 @@ double deepest_of(const CollisionWorld& world, std::span<const SensorId> sensors
   return deepest;
 }
 
+// How deep a sensor is in an object after the last pass (m, 0 when free).
+double depth_now(const CollisionWorld& world, SensorId sensor, ObjectId object) {
+  for (const SensorContact& c : world.contacts())
+    if (c.sensor == sensor && c.object == object) return c.depth;
+  return 0.0;
+}
+
+// Whether a contact in a look-ahead goes further into something other than
+// the hand's target than a hand may rest in it: `share` of the tolerance, or
+// where the sensor is now if that is deeper (it may leave, not go further).
+// The rest of the tolerance is left for what follows: the lift, the arm's
+// tracking error.
+bool beyond_resting(const MotorContext& ctx, const SensorContact& c, double share) {
+  const double limit = std::max(share * ctx.world.tolerance(), depth_now(ctx.world, c.sensor, c.object));
+  return c.depth > limit + 1e-9;
+}
+
 }  // namespace
 
 
@@ -271,10 +288,12 @@ bool ApproachProgram::too_deep(const MotorContext& ctx, const Eigen::VectorXd& q
   scratch_.q = q;
   if (any_too_deep(ctx, arm_.joints.front(), sensors_, scratch_, query_)) return true;
   if (!keep_off_neighbours_) return false;
-  for (const SensorContact& c : query_)
-    if (c.object != target_ && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end() &&
-        c.depth > 0.5 * ctx.world.tolerance() + 1e-6)
-      return true;
+  // Neighbours within half the tolerance, supports within three quarters.
+  for (const SensorContact& c : query_) {
+    if (c.object == target_) continue;
+    const bool support = std::find(supports_.begin(), supports_.end(), c.object) != supports_.end();
+    if (beyond_resting(ctx, c, support ? kRestingShare : 0.5)) return true;
+  }
   return false;
 }
 
@@ -331,15 +350,30 @@ void CloseFingerProgram::start(const MotorContext& ctx) {
   sense(ctx);  // already touching?
 }
 
+// Too deep: into the target beyond the tolerance; into a neighbour or the
+// table (once stop_on_neighbours() named the supports) beyond where a hand
+// may rest (beyond_resting), into the table it slides along beyond the
+// tolerance.
 FingerClosing::Depth CloseFingerProgram::depth_at(const MotorContext& ctx, std::span<const double> values) {
   scratch_.q = ctx.state.q;
   for (std::size_t i = 0; i < dofs_.size(); ++i) scratch_.q[dofs_[i]] = values[i];
   body_.constrain(scratch_.q);
-  if (!any_too_deep(ctx, finger_.joints.front(), sensor_ids_, scratch_, query_)) return FingerClosing::Depth::Within;
-  for (const SensorContact& c : query_)
-    if (c.state == ContactState::Collide && std::find(supports_.begin(), supports_.end(), c.object) == supports_.end())
-      return FingerClosing::Depth::TooDeep;
-  return FingerClosing::Depth::IntoSupport;
+  (void)any_too_deep(ctx, finger_.joints.front(), sensor_ids_, scratch_, query_);  // poses the finger, fills query_
+  FingerClosing::Depth depth = FingerClosing::Depth::Within;
+  for (const SensorContact& c : query_) {
+    const bool target = target_ < 0 || c.object == target_;
+    if (target || !stop_on_neighbours_) {
+      if (c.state == ContactState::Collide) return FingerClosing::Depth::TooDeep;
+      continue;
+    }
+    const bool support = std::find(supports_.begin(), supports_.end(), c.object) != supports_.end();
+    // A fingertip sliding along the table to a coin's 2 mm rim may press
+    // into it as far as the tolerance.
+    if (!beyond_resting(ctx, c, support && slides_ ? 1.0 : kRestingShare)) continue;
+    if (!support) return FingerClosing::Depth::TooDeep;
+    depth = FingerClosing::Depth::IntoSupport;
+  }
+  return depth;
 }
 
 void CloseFingerProgram::update(const MotorContext& ctx, std::span<double> targets) {

@@ -397,6 +397,47 @@ TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
   EXPECT_TRUE(world.object_contacts().empty());
 }
 
+// query_held() answers what detect() would for the held ball with the body
+// posed elsewhere, and leaves the world as it was.
+TEST_F(HandInScene, QueryHeldAnswersAsDetectWouldForAnotherPose) {
+  Scene scene;
+  SceneObject table;
+  table.name = "table";
+  table.support = true;
+  table.shape = Primitive::box(Vector3d(1.0, 0.04, 1.0));
+  SceneObject ball;
+  ball.name = "ball";
+  ball.shape = Primitive::sphere(0.035);
+  const JointId wrist = body_.joint("r_radiocarpal");
+  const Vector3d palm = state_.world_from_joint[wrist] * layout_[20].joint_point;
+  ball.world_from_object.translation() = palm + Vector3d(0.013 + 0.035, 0, 0);
+  table.world_from_object.translation() = Vector3d(0, ball.world_from_object.translation().y() - 0.035 - 0.02 - 0.05, 0);
+  scene.objects = {table, ball};
+  CollisionWorld world(scene);
+  world.add_sensors(0, layout_);
+  std::vector<ObjectContact> out;
+  world.query_held(1, state_, out);
+  EXPECT_TRUE(out.empty()) << "not held yet";
+  world.attach(1, 0, wrist, state_);
+  world.query_held(1, state_, out);
+  EXPECT_TRUE(out.empty()) << "50 mm above the table";
+  BodyState lowered = state_;
+  lowered.world_from_body.translation() = Vector3d(0, -0.053, 0);  // 3 mm into the table
+  forward_kinematics(body_, lowered);
+  world.query_held(1, lowered, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].other, 0);
+  EXPECT_EQ(out[0].state, ContactState::Collide);
+  EXPECT_NEAR(out[0].depth, 0.003, 2e-4);
+  // The same as a pass at that pose reports.
+  world.detect();
+  EXPECT_TRUE(world.object_contacts().empty()) << "the world was not moved";
+  world.update_human(0, lowered);
+  world.detect();
+  ASSERT_EQ(world.object_contacts().size(), 1u);
+  EXPECT_NEAR(world.object_contacts()[0].depth, out[0].depth, 1e-9);
+}
+
 TEST_F(HandInScene, QueryAnswersForAnotherPoseWithoutChangingTheWorld) {
   const Scene scene = one_object(Primitive::box(Vector3d(0.1, 0.1, 0.1)), centre(7) + Vector3d(0.05 + 0.02, 0, 0));
   CollisionWorld world(scene);

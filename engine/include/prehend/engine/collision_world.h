@@ -115,6 +115,10 @@ class CollisionWorld {
   /// (cleared first); `state` needs up-to-date transforms for the sensors'
   /// segments.
   void query(std::span<const SensorId> sensors, const BodyState& state, std::vector<SensorContact>& out) const;
+  /// What the held object `held` would report against the other objects
+  /// (as detect()'s object_contacts()) with its holder posed as in `state`,
+  /// without changing the world; empty when it is not held.
+  void query_held(ObjectId held, const BodyState& state, std::vector<ObjectContact>& out) const;
 
  private:
   struct Impl;

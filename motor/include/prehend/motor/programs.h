@@ -27,6 +27,11 @@ namespace prehend {
 /// Minimum-jerk position profile: 0 at tau <= 0, 1 at tau >= 1 (Flash & Hogan 1985).
 double min_jerk(double tau);
 
+/// The share of the contact tolerance a hand may rest in the table or touch
+/// a neighbour by (a closing finger, the palm drawn in): the rest is left
+/// for what follows, the lift and the arm's tracking error.
+inline constexpr double kRestingShare = 0.75;
+
 /// Priorities used by the behaviours: a grasp's fingers override a pre-shape.
 namespace priority {
 inline constexpr int kPosture = 0;
