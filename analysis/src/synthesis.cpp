@@ -107,6 +107,7 @@ SynthesizedGrasp synthesize_grasp(const SynthesisCase& c, const std::string& dir
   RunOptions options;
   options.evaluate_grasps = false;
   const RunResult r = run_plan(plan, options);
+  if (getenv("PDBG2")) { std::filesystem::create_directories("/tmp/syn"); std::filesystem::copy_file(g.scene_file, "/tmp/syn/" + name + ".xml", std::filesystem::copy_options::overwrite_existing); write_file_atomically("/tmp/syn/" + name + "_plan.xml", plan_xml); }
   g.success = r.success && !r.recording.frames.empty() && !r.grasps.empty();
   g.failure = r.failure;
   if (r.recording.frames.empty()) return g;

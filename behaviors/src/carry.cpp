@@ -199,11 +199,15 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, std::string(p_.side == 'l' ? "left" : "right") + " hand holds nothing");
   const std::string name = type() + " " + ctx.world.object_name(*hand.held);
   // Lifting straightens a trunk that leant forward to reach, halfway, when
-  // the arm can follow that (not when it is at full stretch over a table).
+  // the arm can follow that (not when it is at full stretch over a table),
+  // and not when both hands carry the object: each arm's path is planned
+  // for the trunk it has, and one hand's straightening would move the other.
   const std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
   std::vector<double> goal;
   for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
-  if (p_.offset.y() > 0.0 && std::abs(goal[0]) + std::abs(goal[1]) > 1e-6) {
+  const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
+  const bool both_hands = other.held && *other.held == *hand.held;
+  if (p_.offset.y() > 0.0 && !both_hands && std::abs(goal[0]) + std::abs(goal[1]) > 1e-6) {
     std::vector<double> half{0.5 * goal[0], 0.5 * goal[1]};
     if (follows_straightening(ctx, hand, spine, half, p_.offset)) goal = half;
   }

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <span>
 
 #include "hand_support.h"
 #include "motion_planner.h"
@@ -92,10 +93,10 @@ class ClearanceCheck {
   /// Closes each of the type's active fingers alone from `preshape` towards
   /// `closed` (finger_reaches): true when they meet the target before
   /// anything else stops them (the table under a handle lying on it, a
-  /// finger touching a neighbour). A pinch needs thumb and index; a wrap
-  /// every active finger, opposed by the thumb or the palm (stricter than
-  /// what the grasp calls held: a wrap on two fingers holds, but is not the
-  /// grasp to plan for).
+  /// finger touching a neighbour). A pinch needs the thumb and its active
+  /// fingers; a wrap every active finger, opposed by the thumb or the palm
+  /// (stricter than what the grasp calls held: a wrap on two fingers holds,
+  /// but is not the grasp to plan for).
   bool closes_on_target(const Eigen::VectorXd& q, const std::vector<double>& preshape,
                         const std::vector<double>& closed, const GraspType& type) {
     last_q_.resize(0);  // the scratch body is posed anew here
@@ -111,7 +112,9 @@ class ClearanceCheck {
       else if (reached) ++reached_fingers;
     }
     const bool thumb_active = std::find(type.active_fingers.begin(), type.active_fingers.end(), 1) != type.active_fingers.end();
-    if (type.reference == GraspReference::Pinch && thumb_active) return thumb && reached_fingers >= 1;
+    // A pinch: the thumb and every active finger (relaxed: one of them).
+    if (type.reference == GraspReference::Pinch && thumb_active)
+      return thumb && reached_fingers >= (relaxed_ ? std::min(1, other_fingers) : other_fingers);
     bool palm = false;
     if (type.palm) {
       const SensorId palm_id = detail::palm_sensor(hand_);
@@ -137,78 +140,96 @@ class ClearanceCheck {
  private:
   // Whether finger f, closed alone from the pre-shape with the rest of the
   // scratch body as it is, meets the target before a neighbour or the
-  // support stops it. Fingers that slide along the support close as the
-  // grasp closes them (FingerClosing). The others close along the straight
-  // path in joint space, stopped by anything too deep: a simplification of
-  // the grasp, which leads with the proximal joint and closes again after
-  // drawing the palm in, kept because the grasps of every type on the
-  // synthesised and scenario tasks were chosen with it (docs/scenarios.md
-  // lists where it and the grasp disagree).
+  // support stops it: closed as the grasp closes it (FingerClosing, in the
+  // grasp's steps) and, unless it slides along the support, also along the
+  // straight path in joint space. The grasp closes again after drawing the
+  // palm in, which the first alone does not foresee: of the synthesised
+  // and scenario tasks, a pose both accept is one the grasp holds.
   bool finger_reaches(int f, const std::vector<double>& preshape, const std::vector<double>& closed) {
-    const Body& body = *ctx_.actor.body;
-    const std::size_t first = detail::finger_first_dof(hand_, f);
+    const bool reached = (slides_ || reaches_straight(f, preshape, closed)) && reaches_as_grasp(f, preshape, closed);
     const Chain& chain = *hand_.fingers[f - 1];
-    const std::size_t count = chain.dofs.size();
-    const std::array<SensorId, 4> finger_sensors = detail::finger_sensors(hand_, f);
-    auto pose_finger = [&](std::span<const double> values) {
-      for (std::size_t i = 0; i < count; ++i) scratch_.q[fingers_[first + i]] = values[i];
-      body.constrain(scratch_.q);  // the next step sets this finger's values anew
-      update_subtree(body, chain.joints.front(), scratch_);  // only this finger moved
-      ctx_.world.query(finger_sensors, scratch_, contacts_);
-    };
-    bool reached = false, stopped = false;
+    const std::size_t first = detail::finger_first_dof(hand_, f);
+    for (std::size_t i = 0; i < chain.dofs.size(); ++i) scratch_.q[fingers_[first + i]] = preshape[first + i];
+    update_subtree(*ctx_.actor.body, chain.joints.front(), scratch_);
+    return reached;
+  }
+
+  // Poses finger f at `values` (its DOFs) and queries its sensors into contacts_.
+  void pose_finger(int f, std::span<const double> values) {
+    const Body& body = *ctx_.actor.body;
+    const Chain& chain = *hand_.fingers[f - 1];
+    const std::size_t first = detail::finger_first_dof(hand_, f);
+    for (std::size_t i = 0; i < chain.dofs.size(); ++i) scratch_.q[fingers_[first + i]] = values[i];
+    body.constrain(scratch_.q);  // the next step sets this finger's values anew
+    update_subtree(body, chain.joints.front(), scratch_);  // only this finger moved
+    const std::array<SensorId, 4> sensors = detail::finger_sensors(hand_, f);
+    ctx_.world.query(sensors, scratch_, contacts_);
+  }
+
+  // Along the straight path in joint space, stopped by anything too deep or
+  // by touching a neighbour.
+  bool reaches_straight(int f, const std::vector<double>& preshape, const std::vector<double>& closed) {
+    const std::size_t first = detail::finger_first_dof(hand_, f), count = hand_.fingers[f - 1]->dofs.size();
     std::vector<double> values(count);
-    if (!slides_) {
-      for (int step = 1; step <= kStraightClosingSteps && !reached && !stopped; ++step) {
-        const double t = double(step) / kStraightClosingSteps;
-        for (std::size_t i = 0; i < count; ++i)
-          values[i] = preshape[first + i] + t * (closed[first + i] - preshape[first + i]);
-        pose_finger(values);
-        for (const SensorContact& c : contacts_) {
-          if (c.object == target_) reached = true;
-          else if (c.state == ContactState::Collide || !ctx_.scene.objects[c.object].support) stopped = true;
-        }
+    for (int step = 1; step <= kStraightClosingSteps; ++step) {
+      const double t = double(step) / kStraightClosingSteps;
+      for (std::size_t i = 0; i < count; ++i) values[i] = preshape[first + i] + t * (closed[first + i] - preshape[first + i]);
+      pose_finger(f, values);
+      bool reached = false;
+      for (const SensorContact& c : contacts_) {
+        if (c.object == target_) reached = true;
+        else if (c.state == ContactState::Collide || !ctx_.scene.objects[c.object].support) return false;
       }
-    } else {
-      std::vector<int> joint_of;
-      for (DofId d : chain.dofs)
-        joint_of.push_back(static_cast<int>(std::find(chain.joints.begin(), chain.joints.end(), body.dof_joint(d)) -
-                                            chain.joints.begin()));
-      FingerClosing closing(std::vector<double>(preshape.begin() + first, preshape.begin() + first + count),
-                            std::vector<double>(closed.begin() + first, closed.begin() + first + count),
-                            std::move(joint_of), static_cast<int>(chain.joints.size()));
-      closing.slide_on_supports();
-      auto depth_at = [&](std::span<const double> v) {
-        pose_finger(v);
-        FingerClosing::Depth depth = FingerClosing::Depth::Within;
-        for (const SensorContact& c : contacts_) {
-          // As the grasp: into anything to the tolerance.
-          if (c.state != ContactState::Collide) continue;
-          if (c.object == target_ || !ctx_.scene.objects[c.object].support) return FingerClosing::Depth::TooDeep;
-          depth = FingerClosing::Depth::IntoSupport;
-        }
-        return depth;
-      };
-      static constexpr int kSensorJoint[] = {0, 1, 2, 2};  // the chain joint each sensor is on (grasp.cpp)
-      // In the grasp's own steps: a fingertip sliding onto a 2 mm rim
-      // gets there or not by fractions of a millimetre.
-      const double step = ctx_.dt / GraspBehavior::Params{}.duration;
-      while (!reached && !stopped && closing.advance(step, depth_at)) {
-        closing.values(values);
-        pose_finger(values);
-        for (const SensorContact& c : contacts_) {
-          const auto sensor = std::find(finger_sensors.begin(), finger_sensors.end(), c.sensor) - finger_sensors.begin();
-          if (c.object == target_) {
-            reached = true;
-            closing.stop_through(kSensorJoint[sensor]);
-          } else if (!ctx_.scene.objects[c.object].support) {
-            stopped = true;  // a finger touching a neighbour would drag over it
-          }
+      if (reached) return true;
+    }
+    return false;
+  }
+
+  // As the grasp closes it: FingerClosing, with the depths CloseFingerProgram
+  // allows (kRestingShare of the tolerance; along the table it slides on,
+  // the tolerance), stopped by touching a neighbour.
+  bool reaches_as_grasp(int f, const std::vector<double>& preshape, const std::vector<double>& closed) {
+    const Body& body = *ctx_.actor.body;
+    const Chain& chain = *hand_.fingers[f - 1];
+    const std::size_t first = detail::finger_first_dof(hand_, f), count = chain.dofs.size();
+    const std::array<SensorId, 4> sensors = detail::finger_sensors(hand_, f);
+    std::vector<int> joint_of;
+    for (DofId d : chain.dofs)
+      joint_of.push_back(static_cast<int>(std::find(chain.joints.begin(), chain.joints.end(), body.dof_joint(d)) -
+                                          chain.joints.begin()));
+    FingerClosing closing(std::vector<double>(preshape.begin() + first, preshape.begin() + first + count),
+                          std::vector<double>(closed.begin() + first, closed.begin() + first + count),
+                          std::move(joint_of), static_cast<int>(chain.joints.size()));
+    if (slides_) closing.slide_on_supports();
+    auto depth_at = [&](std::span<const double> v) {
+      pose_finger(f, v);
+      FingerClosing::Depth depth = FingerClosing::Depth::Within;
+      for (const SensorContact& c : contacts_) {
+        const bool support = c.object != target_ && ctx_.scene.objects[c.object].support;
+        if (c.depth <= (support && slides_ ? 1.0 : kRestingShare) * ctx_.world.tolerance()) continue;
+        if (!support) return FingerClosing::Depth::TooDeep;
+        depth = FingerClosing::Depth::IntoSupport;
+      }
+      return depth;
+    };
+    static constexpr int kSensorJoint[] = {0, 1, 2, 2};  // the chain joint each sensor is on (grasp.cpp)
+    // In the grasp's own steps: a fingertip sliding onto a 2 mm rim gets
+    // there or not by fractions of a millimetre.
+    const double step = ctx_.dt / GraspBehavior::Params{}.duration;
+    std::vector<double> values(count);
+    bool reached = false;
+    while (!reached && closing.advance(step, depth_at)) {
+      closing.values(values);
+      pose_finger(f, values);
+      for (const SensorContact& c : contacts_) {
+        if (c.object == target_) {
+          reached = true;
+          closing.stop_through(kSensorJoint[std::find(sensors.begin(), sensors.end(), c.sensor) - sensors.begin()]);
+        } else if (!ctx_.scene.objects[c.object].support) {
+          return false;  // a finger touching a neighbour would drag over it
         }
       }
     }
-    for (std::size_t i = first; i < first + count; ++i) scratch_.q[fingers_[i]] = preshape[i];
-    update_subtree(body, chain.joints.front(), scratch_);
     return reached;
   }
 
@@ -733,7 +754,12 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
         // (Raised off the support at each stand-off only in the second round.)
         const double base_rise = found.rise;
         auto at = [&](double s) { return round == 1 ? settle(s) : attempt_at(s, base_rise); };
-        for (double s : {0.01, 0.02, kMaxStandoff}) {
+        // The palm of a palm grasp is drawn onto the part after the fingers
+        // close, as far as they let it: in the first round it stands off 5 mm
+        // at most.
+        static constexpr double kStandoffs[] = {0.01, 0.02, kMaxStandoff};
+        static constexpr double kPalmStandoffs[] = {0.005};
+        for (double s : type.palm && round == 0 ? std::span<const double>(kPalmStandoffs) : std::span<const double>(kStandoffs)) {
           Attempt a = at(s);
           if (!a.reached) break;
           if (settled(a)) {

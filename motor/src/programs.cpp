@@ -350,10 +350,9 @@ void CloseFingerProgram::start(const MotorContext& ctx) {
   sense(ctx);  // already touching?
 }
 
-// Too deep: into the target beyond the tolerance; into a neighbour or the
-// table (once stop_on_neighbours() named the supports) beyond where a hand
-// may rest (beyond_resting), into the table it slides along beyond the
-// tolerance.
+// Too deep: into anything beyond where a hand may rest (beyond_resting:
+// the part a finger closes on, a neighbour, the table), except into the
+// table it slides along, where it may go to the tolerance.
 FingerClosing::Depth CloseFingerProgram::depth_at(const MotorContext& ctx, std::span<const double> values) {
   scratch_.q = ctx.state.q;
   for (std::size_t i = 0; i < dofs_.size(); ++i) scratch_.q[dofs_[i]] = values[i];
@@ -363,7 +362,7 @@ FingerClosing::Depth CloseFingerProgram::depth_at(const MotorContext& ctx, std::
   for (const SensorContact& c : query_) {
     const bool target = target_ < 0 || c.object == target_;
     if (target || !stop_on_neighbours_) {
-      if (c.state == ContactState::Collide) return FingerClosing::Depth::TooDeep;
+      if (beyond_resting(ctx, c, kRestingShare)) return FingerClosing::Depth::TooDeep;
       continue;
     }
     const bool support = std::find(supports_.begin(), supports_.end(), c.object) != supports_.end();
