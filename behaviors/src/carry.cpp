@@ -88,6 +88,13 @@ class HandPathCheck {
   HandPathCheck(const BehaviorContext& ctx, const Hand& hand, std::vector<DofId> dofs)
       : ctx_(ctx), dofs_(std::move(dofs)), sensors_(ctx.actor.sensors(hand)), held_(hand.held.value_or(-1)),
         scratch_(*ctx.actor.state) {
+    // The joints the DOFs move all lie in the subtree of the first of them
+    // (the shoulder's, or the lumbar spine's): only that is posed anew.
+    const Body& body = *ctx.actor.body;
+    root_ = body.dof_joint(dofs_.front());
+    for (DofId d : dofs_) root_ = std::min(root_, body.dof_joint(d));
+    for (DofId d : dofs_)
+      if (!body.is_ancestor_or_self(root_, body.dof_joint(d))) root_ = 0;
     ctx.world.query(sensors_, *ctx.actor.state, contacts_);
     for (const SensorContact& c : contacts_) allowed_.push_back({c.sensor, c.object, c.depth});
     if (held_ >= 0) {
@@ -100,7 +107,7 @@ class HandPathCheck {
     scratch_.q = ctx_.actor.state->q;
     for (Eigen::Index k = 0; k < x.size(); ++k) scratch_.q[dofs_[static_cast<std::size_t>(k)]] = x[k];
     body.constrain(scratch_.q);
-    forward_kinematics(body, scratch_);
+    update_subtree(body, root_, scratch_);
     ctx_.world.query(sensors_, scratch_, contacts_);
     for (const SensorContact& c : contacts_)
       if (c.object != held_ && c.depth > limit(c.sensor, c.object)) return false;
@@ -132,6 +139,7 @@ class HandPathCheck {
   std::vector<DofId> dofs_;
   std::vector<SensorId> sensors_;
   ObjectId held_;
+  JointId root_ = 0;  // the joint whose subtree a posture of dofs_ moves
   BodyState scratch_;
   std::vector<SensorContact> contacts_;
   std::vector<ObjectContact> held_contacts_;
