@@ -548,9 +548,10 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
   std::vector<Eigen::Isometry3d> path;
   // Candidates of every lean, most natural first; leaning costs a little.
-  // Up to 60 deg, 30 at each spine joint (within vl1's 45 and vt6's 35):
-  // a person leaning over a low table or to its far side.
-  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+  // Up to 80 deg, half at each spine joint (vt6 stops at its 35, so the
+  // last step is 75 in all): a person leaning over a table's far side, or
+  // down to a coffee table (the body has no hip or knee motion yet).
+  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0};
   constexpr int kLeanCount = static_cast<int>(std::size(kLeans));
   std::vector<BodyState> leaned_states;
   // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
