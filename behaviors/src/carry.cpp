@@ -200,6 +200,19 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
   return JointPath(std::move(waypoints), std::vector<double>(static_cast<std::size_t>(samples), 1.0));
 }
 
+// The horizontal direction out of the neighbours the hand's sensors touch
+// (not the object it holds, not a support), unit; zero when it touches none.
+Eigen::Vector3d away_from_neighbours(const BehaviorContext& ctx, const Hand& hand) {
+  Eigen::Vector3d into = Eigen::Vector3d::Zero();
+  for (const SensorContact& c : ctx.world.contacts()) {
+    if (c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
+    if ((hand.held && c.object == *hand.held) || ctx.scene.objects[c.object].support) continue;
+    into += c.normal;
+  }
+  into.y() = 0.0;
+  return into.norm() > 1e-9 ? Eigen::Vector3d(-into.normalized()) : Eigen::Vector3d::Zero();
+}
+
 }  // namespace
 
 void CarryBehavior::on_start(BehaviorContext& ctx) {
@@ -219,8 +232,16 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
     std::vector<double> half{0.5 * goal[0], 0.5 * goal[1]};
     if (follows_straightening(ctx, hand, spine, half, p_.offset)) goal = half;
   }
-  // Along a path checked clear of the scene where there is one...
+  // Along a path checked clear of the scene where there is one: as asked,
+  // else a lift drawn up to 2 cm away from the neighbours the hand touches
+  // (a finger resting on the glass beside the can would be dragged up its
+  // flaring side)...
   JointPath path = plan_carry(ctx, hand, p_.offset, spine, goal);
+  const Eigen::Vector3d away = away_from_neighbours(ctx, hand);
+  for (double aside : {0.01, 0.02}) {
+    if (!path.empty() || p_.offset.y() <= 0.0 || away.isZero()) break;
+    path = plan_carry(ctx, hand, p_.offset + aside * away, spine, goal);
+  }
   if (!path.empty()) {
     std::vector<DofId> dofs = hand.arm->dofs;
     dofs.insert(dofs.end(), spine.begin(), spine.end());
