@@ -242,6 +242,16 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
     if (!path.empty() || p_.offset.y() <= 0.0 || away.isZero()) break;
     path = plan_carry(ctx, hand, p_.offset + aside * away, spine, goal);
   }
+  // ... else with the trunk leaning further forward on the way, 5-20 deg at
+  // each spine joint, where the arm alone does not reach the end (a glass
+  // moved across a table by a short person)...
+  for (double lean : {5.0, 10.0, 15.0, 20.0}) {
+    if (!path.empty() || both_hands) break;
+    std::vector<double> leaned = goal;
+    for (double& v : leaned) v += lean * detail::kDeg;
+    path = plan_carry(ctx, hand, p_.offset, spine, leaned);
+    if (!path.empty()) goal = leaned;
+  }
   if (!path.empty()) {
     std::vector<DofId> dofs = hand.arm->dofs;
     dofs.insert(dofs.end(), spine.begin(), spine.end());
