@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "hand_support.h"
+#include "prehend/behaviors/grasp_choice.h"
 #include "prehend/behaviors/grasp_frames.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/motor/programs.h"
@@ -16,6 +17,20 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
   const GraspType& type = find_grasp_type(p_.type);
   type_ = type;
+  // One hand cannot hold what the grasp choice gives to both (wider than
+  // the hand spans, or as heavy as 6 kg), nor lift what it only pushes
+  // (30 kg and more), whatever type the plan names.
+  if (type.holds && !p_.bimanual) {
+    const GraspPart* part = object->find_part(p_.part);
+    const Measurements& m = ctx.actor.body->measurements();
+    const GraspChoice choice = part ? choose_grasp(*object, *part, HandSize{m.hand_length, m.hand_breadth}, GraspTask::Any)
+                                    : GraspChoice{};
+    if (choice.two_hands || (choice.non_prehensile && !object->fixed && !object->support))
+      return fail(ctx, OutcomeKind::CannotHold,
+                  "one hand cannot hold '" + p_.object + "': " + choice.reason.substr(choice.reason.find('(') + 1,
+                                                                                      choice.reason.size() - choice.reason.find('(') - 2) +
+                      (choice.two_hands ? "; take it with both hands" : "; it is pushed, not lifted"));
+  }
   close_fingers(ctx, p_.duration);
 }
 

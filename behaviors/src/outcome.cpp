@@ -8,6 +8,7 @@ const char* to_string(OutcomeKind kind) {
     case OutcomeKind::CannotReach: return "cannot reach";
     case OutcomeKind::Collides: return "collides";
     case OutcomeKind::ClosedOnNothing: return "closed on nothing";
+    case OutcomeKind::CannotHold: return "cannot hold";
     case OutcomeKind::ObjectNotHeld: return "object not held";
     case OutcomeKind::Stopped: return "stopped";
   }

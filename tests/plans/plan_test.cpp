@@ -330,6 +330,19 @@ TEST(Examples, ACoinAndAKeyArePinchedFromTheDesk) {
   }
 }
 
+// A plan may name one hand for what only two can hold: the grasp refuses,
+// with the reason, before closing on it.
+TEST(Plans, OneHandCannotHoldTheLargeBox) {
+  const Plan plan = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" time_limit=\"10s\">"
+                               "<take object=\"large_box\" hand=\"right\"/></plan>",
+                               "t.xml", kExamples);
+  const RunResult r = run_plan(plan);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("cannot hold: one hand cannot hold 'large_box'"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("take it with both hands"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.grasps.empty()) << "it never closed on the box";
+}
+
 TEST(Examples, TheBallIsHeldInForceClosure) {
   const Plan plan = load_plan(kExamples + "/take_ball.xml");
   const RunResult r = run_plan(plan);

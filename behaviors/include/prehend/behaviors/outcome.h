@@ -11,6 +11,7 @@ enum class OutcomeKind {
   CannotReach,      ///< the hand cannot get to the target (IK residual in the reason)
   Collides,         ///< the hand gets there but goes into the object or the scene
   ClosedOnNothing,  ///< the fingers closed without touching the object
+  CannotHold,       ///< one hand cannot hold the object: too large or too heavy for it
   ObjectNotHeld,    ///< lift, move, place or release without a held object
   Stopped,          ///< halted by the plan (time limit, a failed sibling)
 };
