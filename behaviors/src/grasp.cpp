@@ -25,11 +25,14 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
     const Measurements& m = ctx.actor.body->measurements();
     const GraspChoice choice = part ? choose_grasp(*object, *part, HandSize{m.hand_length, m.hand_breadth}, GraspTask::Any)
                                     : GraspChoice{};
-    if (choice.two_hands || (choice.non_prehensile && !object->fixed && !object->support))
+    if (choice.two_hands || (choice.non_prehensile && !object->fixed && !object->support)) {
+      const std::size_t open = choice.reason.rfind(" (");
+      std::string why = open == std::string::npos ? choice.reason : choice.reason.substr(open + 2, choice.reason.size() - open - 3);
+      if (const std::size_t said = why.rfind(" for one hand"); said != std::string::npos) why.erase(said);
       return fail(ctx, OutcomeKind::CannotHold,
-                  "one hand cannot hold '" + p_.object + "': " + choice.reason.substr(choice.reason.find('(') + 1,
-                                                                                      choice.reason.size() - choice.reason.find('(') - 2) +
-                      (choice.two_hands ? "; take it with both hands" : "; it is pushed, not lifted"));
+                  "'" + p_.object + "' is " + (choice.two_hands ? choice.rule : std::string("too heavy to lift")) + " for one hand (" +
+                      why + (choice.two_hands ? "): take it with both hands" : "): it is pushed, not lifted"));
+    }
   }
   close_fingers(ctx, p_.duration);
 }

@@ -12,8 +12,14 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   if (!part) return fail(ctx, OutcomeKind::CannotReach, "object '" + p_.object + "' has no part '" + p_.part + "'");
   const GraspType& type = find_grasp_type(p_.type);
   Hand& hand = ctx.actor.hand(p_.side);
-  const detail::ReachPlan plan = detail::plan_reach(ctx, hand, *object, *part, type, p_.approach_distance);
-  if (!plan.found()) return fail(ctx, OutcomeKind::CannotReach, plan.failure);
+  const bool paired = ctx.actor.reach_lean.time == ctx.time;
+  const detail::ReachPlan plan =
+      detail::plan_reach(ctx, hand, *object, *part, type, p_.approach_distance,
+                         paired ? std::optional<double>(ctx.actor.reach_lean.lean) : std::nullopt);
+  if (!plan.found())
+    return fail(ctx, OutcomeKind::CannotReach,
+                plan.failure + (paired ? " (with the trunk leaning as the other hand's reach needs)" : ""));
+  if (!paired) ctx.actor.reach_lean = {ctx.time, plan.lean};
   target_ = plan.target;
   set_detail(plan.describe());
 

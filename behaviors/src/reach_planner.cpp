@@ -497,7 +497,7 @@ std::string ReachPlan::describe() const {
 }
 
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance) {
+                     const GraspType& type, double approach_distance, std::optional<double> only_lean) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
@@ -551,8 +551,10 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // Up to 80 deg, half at each spine joint (vt6 stops at its 35, so the
   // last step is 75 in all): a person leaning over a table's far side, or
   // down to a coffee table (the body has no hip or knee motion yet).
-  constexpr double kLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0};
-  constexpr int kLeanCount = static_cast<int>(std::size(kLeans));
+  static constexpr double kAllLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0};
+  const std::vector<double> kLeans = only_lean ? std::vector<double>{*only_lean}
+                                               : std::vector<double>(std::begin(kAllLeans), std::end(kAllLeans));
+  const int kLeanCount = static_cast<int>(kLeans.size());
   std::vector<BodyState> leaned_states;
   // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
   // lean then pose order. The poses come sorted by cost and a lean adds the
@@ -572,7 +574,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     forward_kinematics(body, state);
     leaned_states.push_back(std::move(state));
   }
-  std::array<std::size_t, kLeanCount> cursor{};
+  std::vector<std::size_t> cursor(kLeans.size(), 0);
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
@@ -628,7 +630,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     if (reachable == 0) break;
     check.relax(true);
     reachable = blocked_at = blocked_closing = blocked_pre = blocked_path = 0;
-    cursor.fill(0);
+    std::fill(cursor.begin(), cursor.end(), 0);
     tried.clear();
     ik_failed.clear();
     planner_tries = 0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,9 @@ struct ReachPlan {
   std::string describe() const;
 };
 
+/// `only_lean` (deg): plan with that trunk lean alone (the other hand's
+/// reach, started in the same tick, chose it).
 ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance);
+                     const GraspType& type, double approach_distance, std::optional<double> only_lean = std::nullopt);
 
 }  // namespace prehend::detail

@@ -332,15 +332,23 @@ TEST(Examples, ACoinAndAKeyArePinchedFromTheDesk) {
 
 // A plan may name one hand for what only two can hold: the grasp refuses,
 // with the reason, before closing on it.
-TEST(Plans, OneHandCannotHoldTheLargeBox) {
+TEST(Plans, OneHandCannotHoldTheLargeBoxTwoHandsDo) {
   const Plan plan = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" time_limit=\"10s\">"
                                "<take object=\"large_box\" hand=\"right\"/></plan>",
                                "t.xml", kExamples);
   const RunResult r = run_plan(plan);
   EXPECT_FALSE(r.success);
-  EXPECT_NE(r.failure.find("cannot hold: one hand cannot hold 'large_box'"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("cannot hold: 'large_box' is too large for one hand"), std::string::npos) << r.failure;
   EXPECT_NE(r.failure.find("take it with both hands"), std::string::npos) << r.failure;
   EXPECT_TRUE(r.grasps.empty()) << "it never closed on the box";
+  // Both hands take it, past the racket beside it: the two reaches plan
+  // with the same trunk lean, so neither moves the other off its path.
+  const Plan both = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" time_limit=\"10s\">"
+                               "<take object=\"large_box\" hand=\"both\"/></plan>",
+                               "t.xml", kExamples);
+  const RunResult b = run_plan(both);
+  EXPECT_TRUE(b.success) << b.failure;
+  EXPECT_LE(b.recording.max_penetration(), both.scene.tolerance + kBreachSlack);
 }
 
 TEST(Examples, TheBallIsHeldInForceClosure) {

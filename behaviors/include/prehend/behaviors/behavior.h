@@ -68,6 +68,14 @@ struct Actor {
   MotorControl* motor = nullptr;
   Hand right, left;
   std::vector<GraspRecord> grasps;
+  /// The trunk lean (deg) the last reach planned, and when it started: a
+  /// reach of the other hand starting in the same tick (a two-handed take)
+  /// plans with the same lean, so that both arms' paths are made for the
+  /// trunk they will both have.
+  struct PlannedLean {
+    double time = -1.0;
+    double lean = 0.0;
+  } reach_lean;
 
   Hand& hand(char side) { return side == 'l' ? left : right; }
   /// The hand's sensors: ids first_sensor .. first_sensor + 20.
