@@ -54,8 +54,7 @@ void GraspBehavior::close_fingers(BehaviorContext& ctx, double duration) {
   fingers_.clear();
   const SceneObject& object = ctx.scene.objects[object_];
   const GraspPart* part = object.find_part(p_.part);
-  const bool slides = type_.reference == GraspReference::Pinch && part &&
-                      lower_than_fingertips(body, p_.side, object, *part);
+  const bool slides = part && fingertips_slide(body, p_.side, object, *part, type_);
   for (int f : type_.active_fingers) {
     const Chain& chain = *hand.fingers[f - 1];
     // The finger's sensors with the chain joint each is on (the tip: the last).

@@ -62,10 +62,20 @@ std::string GraspTarget::describe() const {
   return d;
 }
 
-bool lower_than_fingertips(const Body& body, char side, const SceneObject& object, const GraspPart& part) {
+namespace {
+// The part's extent along the vertical (m).
+double part_height(const SceneObject& object, const GraspPart& part) {
   const Eigen::Matrix3d part_from_world = (object.world_from_object * part.object_from_part).linear().transpose();
-  const double height = 2.0 * support_distance(part.primitive, part_from_world * Eigen::Vector3d::UnitY());
-  return height < 2.0 * hand_sensor_layout(body, side)[3].radius;  // the thumb's tip
+  return 2.0 * support_distance(part.primitive, part_from_world * Eigen::Vector3d::UnitY());
+}
+}  // namespace
+
+bool lower_than_fingertips(const Body& body, char side, const SceneObject& object, const GraspPart& part) {
+  return part_height(object, part) < 2.0 * hand_sensor_layout(body, side)[3].radius;  // the thumb's tip
+}
+
+bool fingertips_slide(const Body& body, char side, const SceneObject& object, const GraspPart& part, const GraspType& type) {
+  return type.opposition == "pad" && part_height(object, part) < 4.0 * hand_sensor_layout(body, side)[3].radius;
 }
 
 Eigen::Isometry3d palm_frame(const Body& body, char side) {
@@ -123,11 +133,38 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
   preferred -= preferred.dot(axis) * axis;
   preferred = preferred.norm() > 1e-9 ? Eigen::Vector3d(preferred.normalized()) : Eigen::Vector3d(axis.unitOrthogonal());
 
-  // Palm normals around the axis, every 15 deg, never from below.
-  const Eigen::Vector3d u = preferred, v = axis.cross(u);
   std::vector<GraspTarget> out;
   const Eigen::Isometry3d wrist_from_tool = palm_frame(body, side);
   const Eigen::Matrix3d part_from_world = world_from_part.linear().transpose();
+  // A disk grasp (a jar lid lying on the table) takes the disk by its rim,
+  // the palm over its face (Cutkosky's power and precision disk): the palm
+  // faces down the axis, turned about it every 15 deg, the fingers most
+  // naturally pointing away from the body.
+  if (type.shape == "circular" && part.primitive.kind == PrimitiveKind::Cylinder && !lying) {
+    const Eigen::Vector3d n = -axis;
+    const double distance = support_distance(part.primitive, part_from_world * (-n)) + type.palm_clearance;
+    const Eigen::Vector3d u = horizontal.norm() > 0.5 ? horizontal : Eigen::Vector3d(axis.unitOrthogonal());
+    for (int k = 0; k < 24; ++k) {
+      const Eigen::Vector3d fingers = Eigen::AngleAxisd(k * 15.0 * kDeg, n) * u;
+      const Eigen::Vector3d thumb = side == 'l' ? Eigen::Vector3d(fingers.cross(n)) : Eigen::Vector3d(n.cross(fingers));
+      Eigen::Matrix3d r;
+      r.col(0) = side == 'l' ? Eigen::Vector3d(-n) : n;
+      r.col(1) = -fingers;
+      r.col(2) = thumb;
+      GraspTarget t;
+      t.wrist_from_tool = wrist_from_tool;
+      t.world_from_tool = Eigen::Isometry3d::Identity();
+      t.world_from_tool.linear() = r;
+      t.world_from_tool.translation() = centre - distance * n;
+      t.approach = n;
+      t.cost = std::acos(std::clamp(fingers.dot(u), -1.0, 1.0));
+      out.push_back(std::move(t));
+    }
+    return most_natural_first(std::move(out));
+  }
+
+  // Palm normals around the axis, every 15 deg, never from below.
+  const Eigen::Vector3d u = preferred, v = axis.cross(u);
   for (int k = 0; k < 24; ++k) {
     const double theta = k * 15.0 * kDeg;
     const Eigen::Vector3d n = std::cos(theta) * u + std::sin(theta) * v;

@@ -521,7 +521,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   for (DofId d : finger_dofs) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
   const bool flat_pinch = type.reference == GraspReference::Pinch && lower_than_fingertips(body, side, object, part);
-  check.slide_on_supports(flat_pinch);
+  check.slide_on_supports(fingertips_slide(body, side, object, part, type));
   IkOptions start;
   start.max_attempts = 3;
   // A candidate pose is first tried from the current posture alone: of the

@@ -43,9 +43,14 @@ Eigen::Isometry3d palm_frame(const Body& body, char side);
 inline Eigen::Vector3d palm_normal(char side) { return Eigen::Vector3d(side == 'l' ? -1.0 : 1.0, 0.0, 0.0); }
 
 /// Whether a part standing or lying on a support is lower than the hand's
-/// fingertips are thick (a coin, a key, a card): pinched by its edges, the
-/// fingertips meet the support beside it and slide along it.
+/// fingertips are thick (a coin, a key, a card): it is pinched by its edges
+/// from above.
 bool lower_than_fingertips(const Body& body, char side, const SceneObject& object, const GraspPart& part);
+/// Whether the closing fingertips of `type` slide along the support onto
+/// the part: a pad grasp (a pinch, a precision disk) of a part lower than
+/// two fingertips are thick (a coin, a card, a jar lid): the fingertips
+/// come down beside it onto the table and draw in along it.
+bool fingertips_slide(const Body& body, char side, const SceneObject& object, const GraspPart& part, const GraspType& type);
 
 /// Candidate grasp poses for a part, most natural first.
 std::vector<GraspTarget> grasp_candidates(const Body& body, const BodyState& state, char side,
