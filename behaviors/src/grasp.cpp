@@ -17,23 +17,9 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   if (hand.held) return fail(ctx, OutcomeKind::Collides, "the hand already holds '" + ctx.world.object_name(*hand.held) + "'");
   const GraspType& type = find_grasp_type(p_.type);
   type_ = type;
-  // One hand cannot hold what the grasp choice gives to both (wider than
-  // the hand spans, or as heavy as 6 kg), nor lift what it only pushes
-  // (30 kg and more), whatever type the plan names.
-  if (type.holds && !p_.bimanual) {
-    const GraspPart* part = object->find_part(p_.part);
-    const Measurements& m = ctx.actor.body->measurements();
-    const GraspChoice choice = part ? choose_grasp(*object, *part, HandSize{m.hand_length, m.hand_breadth}, GraspTask::Any)
-                                    : GraspChoice{};
-    if (choice.two_hands || (choice.non_prehensile && !object->fixed && !object->support)) {
-      const std::size_t open = choice.reason.rfind(" (");
-      std::string why = open == std::string::npos ? choice.reason : choice.reason.substr(open + 2, choice.reason.size() - open - 3);
-      if (const std::size_t said = why.rfind(" for one hand"); said != std::string::npos) why.erase(said);
-      return fail(ctx, OutcomeKind::CannotHold,
-                  "'" + p_.object + "' is " + (choice.two_hands ? choice.rule : std::string("too heavy to lift")) + " for one hand (" +
-                      why + (choice.two_hands ? "): take it with both hands" : "): it is pushed, not lifted"));
-    }
-  }
+  if (const GraspPart* part = object->find_part(p_.part); part && type.holds)
+    if (const std::string why = detail::cannot_hold(ctx.actor, *object, *part, p_.bimanual); !why.empty())
+      return fail(ctx, OutcomeKind::CannotHold, why);
   close_fingers(ctx, p_.duration);
 }
 
@@ -128,6 +114,22 @@ void GraspBehavior::on_update(BehaviorContext& ctx) {
 }
 
 namespace detail {
+
+std::string cannot_hold(const Actor& actor, const SceneObject& object, const GraspPart& part, bool bimanual) {
+  if (object.fixed || object.support) return {};
+  const Measurements& m = actor.body->measurements();
+  const GraspChoice choice = choose_grasp(object, part, HandSize{m.hand_length, m.hand_breadth}, GraspTask::Any);
+  if (!choice.non_prehensile && (!choice.two_hands || bimanual)) return {};
+  // The choice's reason ends with why, in parentheses.
+  const std::size_t open = choice.reason.rfind(" (");
+  std::string why = open == std::string::npos ? choice.reason : choice.reason.substr(open + 2, choice.reason.size() - open - 3);
+  if (const std::size_t said = why.rfind(" for one hand"); said != std::string::npos) why.erase(said);
+  if (choice.non_prehensile) {
+    if (const std::size_t colon = why.find(':'); colon != std::string::npos) why.erase(colon);
+    return "'" + object.name + "' is too heavy to lift (" + why + "): it is pushed, not lifted";
+  }
+  return "'" + object.name + "' is " + choice.rule + " for one hand (" + why + "): take it with both hands";
+}
 
 GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object_id, const std::string& part,
                          const GraspType& type, bool bimanual) {

@@ -56,6 +56,11 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
                          const GraspType& type, bool bimanual);
 /// Whether those contacts hold the object for this type.
 bool holds(const GraspRecord& record, const GraspType& type, bool bimanual);
+/// Why the actor cannot hold `part` of `object` (empty when it can): too
+/// heavy to lift at all (the grasp choice pushes it, 30 kg and more), or,
+/// with one hand, what the choice gives to both (wider than the hand
+/// spans, 6 kg and more).
+std::string cannot_hold(const Actor& actor, const SceneObject& object, const GraspPart& part, bool bimanual);
 /// Attaches the object to the hand and holds the fingers where they are.
 void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object, const std::string& part, const GraspType& type);
 

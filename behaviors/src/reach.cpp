@@ -11,6 +11,9 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   const GraspPart* part = p_.part.empty() ? &object->parts.front() : object->find_part(p_.part);
   if (!part) return fail(ctx, OutcomeKind::CannotReach, "object '" + p_.object + "' has no part '" + p_.part + "'");
   const GraspType& type = find_grasp_type(p_.type);
+  if (p_.to_hold)
+    if (const std::string why = detail::cannot_hold(ctx.actor, *object, *part, p_.bimanual); !why.empty())
+      return fail(ctx, OutcomeKind::CannotHold, why);
   Hand& hand = ctx.actor.hand(p_.side);
   const bool paired = ctx.actor.reach_lean.time == ctx.time;
   const detail::ReachPlan plan =

@@ -300,7 +300,7 @@ class PlanParser {
     right.label = "right";
     left.label = "left";
     left.note.clear();
-    if (n.element == "grasp") right.params["bimanual"] = left.params["bimanual"] = ParamValue{"true", 1.0, {}};
+    if (n.element == "grasp" || n.element == "reach") right.params["bimanual"] = left.params["bimanual"] = ParamValue{"true", 1.0, {}};
     n.kind = PlanNode::Kind::Parallel;
     n.children = {right, left};
   }
@@ -325,6 +325,7 @@ class PlanParser {
     PlanNode g = step("grasp", {{"object", n.param("object")}, {"part", n.param("part")}, {"hand", n.param("hand")},
                                 {"type", n.param("type")}, {"duration", ParamValue{"0.8s", 0.8, {}}}});
     PlanNode l = step("lift", {{"hand", n.param("hand")}, {"height", n.param("height")}, {"duration", ParamValue{"1s", 1.0, {}}}});
+    r.params["to_hold"] = ParamValue{"true", 1.0, {}};  // internal: a take holds what it reaches for
     r.note = n.note;  // the take's automatic choices, reported with its first step
     n.children = {r, g, l};
   }

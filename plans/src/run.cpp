@@ -20,7 +20,8 @@ std::unique_ptr<Behavior> make_behavior(const PlanNode& n) {
   if (e == "reach") {
     return std::make_unique<ReachBehavior>(ReachBehavior::Params{n.param("object").text, n.param("part").text,
                                                                  side_of(n), n.param("type").text, d("duration"),
-                                                                 d("approach")});
+                                                                 d("approach"), n.params.count("to_hold") > 0,
+                                                                 n.params.count("bimanual") > 0});
   }
   if (e == "grasp")
     return std::make_unique<GraspBehavior>(GraspBehavior::Params{n.param("object").text, n.param("part").text, side_of(n),

@@ -330,15 +330,16 @@ TEST(Examples, ACoinAndAKeyArePinchedFromTheDesk) {
   }
 }
 
-// A plan may name one hand for what only two can hold: the grasp refuses,
-// with the reason, before closing on it.
+// A plan may name one hand for what only two can hold: the take refuses,
+// with the reason, before the hand moves.
 TEST(Plans, OneHandCannotHoldTheLargeBoxTwoHandsDo) {
   const Plan plan = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" time_limit=\"10s\">"
                                "<take object=\"large_box\" hand=\"right\"/></plan>",
                                "t.xml", kExamples);
   const RunResult r = run_plan(plan);
   EXPECT_FALSE(r.success);
-  EXPECT_NE(r.failure.find("cannot hold: 'large_box' is too large for one hand"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("take[large_box]/reach: cannot hold: 'large_box' is too large for one hand"), std::string::npos)
+      << "refused before the hand moves: " << r.failure;
   EXPECT_NE(r.failure.find("take it with both hands"), std::string::npos) << r.failure;
   EXPECT_TRUE(r.grasps.empty()) << "it never closed on the box";
   // Both hands take it, past the racket beside it: the two reaches plan

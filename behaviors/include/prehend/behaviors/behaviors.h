@@ -26,6 +26,10 @@ class ReachBehavior : public Behavior {
     std::string type = "medium-wrap";
     double duration = 1.2;           ///< s
     double approach_distance = 0.08;  ///< m
+    /// The reach is for taking the object (a take's first step): it fails
+    /// before moving when the hand cannot hold the object (cannot_hold()).
+    bool to_hold = false;
+    bool bimanual = false;  ///< the other hand takes the object too
   };
   explicit ReachBehavior(Params p) : Behavior("reach"), p_(std::move(p)) {}
   /// The pose chosen (after start).
