@@ -108,9 +108,9 @@ class HandPathCheck {
     for (Eigen::Index k = 0; k < x.size(); ++k) scratch_.q[dofs_[static_cast<std::size_t>(k)]] = x[k];
     body.constrain(scratch_.q);
     update_subtree(body, root_, scratch_);
-    ctx_.world.query(sensors_, scratch_, contacts_);
+    ctx_.world.query(sensors_, scratch_, contacts_, held_);
     for (const SensorContact& c : contacts_)
-      if (c.object != held_ && c.depth > limit(c.sensor, c.object)) return false;
+      if (c.depth > limit(c.sensor, c.object)) return false;
     if (held_ >= 0) {
       ctx_.world.query_held(held_, scratch_, held_contacts_);
       for (const ObjectContact& c : held_contacts_)

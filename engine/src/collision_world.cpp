@@ -301,13 +301,15 @@ struct CollisionWorld::Impl {
   }
   /// Sensor `id`, where its collision object is now, against every object
   /// whose box overlaps its own; appends what touches to `out`.
-  void sensor_pass(SensorId id, std::vector<PairMemos>& memos, double tol, std::vector<SensorContact>& out) {
+  void sensor_pass(SensorId id, std::vector<PairMemos>& memos, double tol, std::vector<SensorContact>& out,
+                   ObjectId ignore = -1) {
     const Sensor& sensor = *sensors[id];
     const btVector3& centre = sensor.object.getWorldTransform().getOrigin();
     const btScalar r = sensor.shape->getRadius();
     const btVector3 lo = centre - btVector3(r, r, r), hi = centre + btVector3(r, r, r);
     for (std::size_t o = 0; o < objects.size(); ++o)
-      if (TestAabbAgainstAabb2(lo, hi, objects[o]->lo, objects[o]->hi)) sensor_against(id, static_cast<int>(o), memos[id], tol, out);
+      if (static_cast<ObjectId>(o) != ignore && TestAabbAgainstAabb2(lo, hi, objects[o]->lo, objects[o]->hi))
+        sensor_against(id, static_cast<int>(o), memos[id], tol, out);
   }
   /// One sensor against one object: the memo's answer while the sensor's
   /// centre has not moved in the object's frame, else the narrow phase.
@@ -569,7 +571,8 @@ void CollisionWorld::detect() {
 
 
 
-void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state, std::vector<SensorContact>& out) const {
+void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state, std::vector<SensorContact>& out,
+                           ObjectId ignore) const {
   // As detect() does, for the sensors placed where `state` puts them; each
   // pair's answer is remembered separately from detect()'s: a finger's
   // look-ahead moves only its distal segments, a hand's thumb placements
@@ -595,7 +598,7 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
     btTransform t = btTransform::getIdentity();
     t.setOrigin(bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point)));
     object.setWorldTransform(t);
-    impl_->sensor_pass(id, impl_->query_memo, tolerance_, out);
+    impl_->sensor_pass(id, impl_->query_memo, tolerance_, out, ignore);
     object.setWorldTransform(saved);
   }
   std::sort(out.begin(), out.end(),

@@ -113,8 +113,10 @@ class CollisionWorld {
   /// without changing the world or the last pass's results (for the motor
   /// programs' bisection back-off). Results are sorted and written to `out`
   /// (cleared first); `state` needs up-to-date transforms for the sensors'
-  /// segments.
-  void query(std::span<const SensorId> sensors, const BodyState& state, std::vector<SensorContact>& out) const;
+  /// segments. Contacts with `ignore` (an object held in that posture, which
+  /// moves with the hand) are left out, and not computed.
+  void query(std::span<const SensorId> sensors, const BodyState& state, std::vector<SensorContact>& out,
+             ObjectId ignore = -1) const;
   /// What the held object `held` would report against the other objects
   /// (as detect()'s object_contacts()) with its holder posed as in `state`,
   /// without changing the world; empty when it is not held.
