@@ -99,6 +99,20 @@ Eigen::Isometry3d pinch_frame(const Eigen::Vector3d& across, const Eigen::Vector
   return t;
 }
 
+// The hand's reference frame (palm_frame's axes) with the palm facing n
+// (unit, world), the thumb along `thumb` (unit, across n) and the palm
+// surface point at `at`: x the palm normal as the wrist has it (+X for the
+// right hand, -X for the left), y against the fingers, z the thumb.
+Eigen::Isometry3d palm_pose(char side, const Eigen::Vector3d& n, const Eigen::Vector3d& thumb, const Eigen::Vector3d& at) {
+  const Eigen::Vector3d fingers = side == 'l' ? Eigen::Vector3d(thumb.cross(n)) : Eigen::Vector3d(n.cross(thumb));
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().col(0) = side == 'l' ? Eigen::Vector3d(-n) : n;
+  t.linear().col(1) = -fingers;
+  t.linear().col(2) = thumb;
+  t.translation() = at;
+  return t;
+}
+
 std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& state, char side,
                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
@@ -146,16 +160,11 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
     const Eigen::Vector3d u = horizontal.norm() > 0.5 ? horizontal : Eigen::Vector3d(axis.unitOrthogonal());
     for (int k = 0; k < 24; ++k) {
       const Eigen::Vector3d fingers = Eigen::AngleAxisd(k * 15.0 * kDeg, n) * u;
-      const Eigen::Vector3d thumb = side == 'l' ? Eigen::Vector3d(fingers.cross(n)) : Eigen::Vector3d(n.cross(fingers));
-      Eigen::Matrix3d r;
-      r.col(0) = side == 'l' ? Eigen::Vector3d(-n) : n;
-      r.col(1) = -fingers;
-      r.col(2) = thumb;
+      // The thumb that makes palm_pose's fingers these.
+      const Eigen::Vector3d thumb = side == 'l' ? Eigen::Vector3d(n.cross(fingers)) : Eigen::Vector3d(fingers.cross(n));
       GraspTarget t;
       t.wrist_from_tool = wrist_from_tool;
-      t.world_from_tool = Eigen::Isometry3d::Identity();
-      t.world_from_tool.linear() = r;
-      t.world_from_tool.translation() = centre - distance * n;
+      t.world_from_tool = palm_pose(side, n, thumb, centre - distance * n);
       t.approach = n;
       t.cost = std::acos(std::clamp(fingers.dot(u), -1.0, 1.0));
       out.push_back(std::move(t));
@@ -185,16 +194,9 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
         Eigen::Vector3d thumb = Eigen::AngleAxisd(tilt * kDeg, n) * (sign * axis);
         // Prefer the thumb up or away from the body.
         const double thumb_cost = 1.0 - thumb.dot(lying ? Eigen::Vector3d(horizontal) : up);
-        const Eigen::Vector3d fingers = side == 'l' ? Eigen::Vector3d(thumb.cross(n)) : Eigen::Vector3d(n.cross(thumb));
-        Eigen::Matrix3d r;
-        r.col(0) = side == 'l' ? Eigen::Vector3d(-n) : n;
-        r.col(1) = -fingers;
-        r.col(2) = thumb;
         GraspTarget t;
         t.wrist_from_tool = wrist_from_tool;
-        t.world_from_tool = Eigen::Isometry3d::Identity();
-        t.world_from_tool.linear() = r;
-        t.world_from_tool.translation() = palm;
+        t.world_from_tool = palm_pose(side, n, thumb, palm);
         t.approach = n;
         t.along = along;
         t.tilt = tilt;
