@@ -205,7 +205,7 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
 Eigen::Vector3d away_from_neighbours(const BehaviorContext& ctx, const Hand& hand) {
   Eigen::Vector3d into = Eigen::Vector3d::Zero();
   for (const SensorContact& c : ctx.world.contacts()) {
-    if (c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
+    if (!detail::is_hand_sensor(hand, c.sensor)) continue;
     if ((hand.held && c.object == *hand.held) || ctx.scene.objects[c.object].support) continue;
     into += c.normal;
   }
@@ -353,7 +353,7 @@ void PlaceBehavior::on_update(BehaviorContext& ctx) {
   for (const ObjectContact& c : ctx.world.object_contacts())
     on_support = on_support || (c.held == held_ && ctx.scene.objects[c.other].support);
   for (const SensorContact& c : ctx.world.contacts())
-    on_support = on_support || (c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21 &&
+    on_support = on_support || (detail::is_hand_sensor(hand, c.sensor) &&
                                 ctx.scene.objects[c.object].support);
   MotorProgram* lower = ctx.actor.motor->program(lower_);
   if (on_support) {

@@ -140,7 +140,7 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
   record.type = type.name;
   record.time = ctx.time;
   for (const SensorContact& c : ctx.world.contacts()) {
-    if (c.object != object_id || c.sensor < hand.first_sensor || c.sensor >= hand.first_sensor + 21) continue;
+    if (c.object != object_id || !is_hand_sensor(hand, c.sensor)) continue;
     const SensorDef& def = ctx.world.sensor(c.sensor);
     record.contacts.push_back({def.name, ctx.actor.body->segment_name(def.joint), def.finger, c});
     if (def.finger > 0 && std::find(record.touching_fingers.begin(), record.touching_fingers.end(), def.finger) ==
@@ -157,7 +157,7 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
   const Eigen::AlignedBox3d local = obj.local_bounds();
   // A two-handed grasp is judged on both hands' contacts together.
   for (const SensorContact& c : ctx.world.contacts()) {
-    const bool mine = c.sensor >= hand.first_sensor && c.sensor < hand.first_sensor + 21;
+    const bool mine = is_hand_sensor(hand, c.sensor);
     if (c.object == object_id && (mine || bimanual)) record.wrench.push_back({c.point, c.normal, obj.friction, 8});
   }
   record.centre_of_mass = pose * local.center();

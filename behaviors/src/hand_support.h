@@ -36,6 +36,10 @@ inline std::array<SensorId, 4> finger_sensors(const Hand& hand, int f) {
 
 /// The palm's sensor (the hand's last).
 inline SensorId palm_sensor(const Hand& hand) { return hand.first_sensor + 20; }
+/// Whether a sensor is one of the hand's 21 (hand_sensors.h).
+inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
+  return sensor >= hand.first_sensor && sensor <= palm_sensor(hand);
+}
 
 /// Guards each finger of a move of all of `hand`'s finger DOFs (in
 /// finger_dofs order): a finger whose next step would take one of its

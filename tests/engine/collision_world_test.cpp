@@ -284,6 +284,7 @@ class HandInScene : public ::testing::Test {
   }
   // World centre of sensor k at the current state.
   Vector3d centre(int k) const { return state_.world_from_joint[layout_[k].joint] * layout_[k].joint_point; }
+  Scene ball_at_palm_over_table() const;
   Body body_;
   BodyState state_;
   std::vector<SensorDef> layout_;
@@ -353,7 +354,9 @@ TEST_F(HandInScene, EventsComeSortedAndRepeatExactly) {
   EXPECT_EQ(first, run());
 }
 
-TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
+// A 35 mm ball against the right palm (object 1) and a table (object 0,
+// a support) 50 mm below it.
+Scene HandInScene::ball_at_palm_over_table() const {
   Scene scene;
   SceneObject table;
   table.name = "table";
@@ -367,6 +370,12 @@ TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
   ball.world_from_object.translation() = palm + Vector3d(0.013 + 0.035, 0, 0);  // against the palm
   table.world_from_object.translation() = Vector3d(0, ball.world_from_object.translation().y() - 0.035 - 0.02 - 0.05, 0);
   scene.objects = {table, ball};
+  return scene;
+}
+
+TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
+  const Scene scene = ball_at_palm_over_table();
+  const JointId wrist = body_.joint("r_radiocarpal");
   CollisionWorld world(scene);
   world.add_sensors(0, layout_);
   world.attach(world.object_id("ball"), 0, wrist, state_);
@@ -400,19 +409,8 @@ TEST_F(HandInScene, HeldObjectFollowsItsSegmentAndFeelsTheTable) {
 // query_held() answers what detect() would for the held ball with the body
 // posed elsewhere, and leaves the world as it was.
 TEST_F(HandInScene, QueryHeldAnswersAsDetectWouldForAnotherPose) {
-  Scene scene;
-  SceneObject table;
-  table.name = "table";
-  table.support = true;
-  table.shape = Primitive::box(Vector3d(1.0, 0.04, 1.0));
-  SceneObject ball;
-  ball.name = "ball";
-  ball.shape = Primitive::sphere(0.035);
+  const Scene scene = ball_at_palm_over_table();
   const JointId wrist = body_.joint("r_radiocarpal");
-  const Vector3d palm = state_.world_from_joint[wrist] * layout_[20].joint_point;
-  ball.world_from_object.translation() = palm + Vector3d(0.013 + 0.035, 0, 0);
-  table.world_from_object.translation() = Vector3d(0, ball.world_from_object.translation().y() - 0.035 - 0.02 - 0.05, 0);
-  scene.objects = {table, ball};
   CollisionWorld world(scene);
   world.add_sensors(0, layout_);
   std::vector<ObjectContact> out;
