@@ -223,13 +223,16 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   // the arm can follow that (not when it is at full stretch over a table),
   // and not when both hands carry the object: each arm's path is planned
   // for the trunk it has, and one hand's straightening would move the other.
-  const std::vector<DofId> spine{ctx.actor.body->dof("vl1.flexion"), ctx.actor.body->dof("vt6.flexion")};
+  const std::vector<DofId> spine = detail::trunk_flexion_dofs(*ctx.actor.body);
   std::vector<double> goal;
   for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
   const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
   const bool both_hands = other.held && *other.held == *hand.held;
-  if (p_.offset.y() > 0.0 && !both_hands && std::abs(goal[0]) + std::abs(goal[1]) > 1e-6) {
-    std::vector<double> half{0.5 * goal[0], 0.5 * goal[1]};
+  double leaned_by = 0.0;
+  for (double v : goal) leaned_by += std::abs(v);
+  if (p_.offset.y() > 0.0 && !both_hands && leaned_by > 1e-6) {
+    std::vector<double> half = goal;
+    for (double& v : half) v *= 0.5;
     if (follows_straightening(ctx, hand, spine, half, p_.offset)) goal = half;
   }
   // Along a path checked clear of the scene where there is one: as asked,
@@ -248,7 +251,7 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   for (double lean : {5.0, 10.0, 15.0, 20.0}) {
     if (!path.empty() || both_hands) break;
     std::vector<double> leaned = goal;
-    for (double& v : leaned) v += lean * detail::kDeg;
+    for (std::size_t k = 0; k < 2; ++k) leaned[k] += lean * detail::kDeg;  // the spine, not the hips
     path = plan_carry(ctx, hand, p_.offset, spine, leaned);
     if (!path.empty()) goal = leaned;
   }
@@ -300,7 +303,7 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   // arm reach the end of the descent.
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
-  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};  // not the hips
   Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   goal.translation().y() -= drop;
   const ArmIk ik(body, *hand.arm);
@@ -382,7 +385,7 @@ JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<Dof
   const Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body);
   const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
   HandPathCheck valid(ctx, hand, dofs);
   const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
@@ -438,7 +441,7 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
   std::vector<DofId> dofs = hand.arm->dofs;
-  for (const char* spine : {"vl1.flexion", "vt6.flexion"}) dofs.push_back(body.dof(spine));
+  for (DofId d : detail::trunk_flexion_dofs(body)) dofs.push_back(d);
   if (!hand.held)
     for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);

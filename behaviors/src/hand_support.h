@@ -2,7 +2,9 @@
 // Small helpers the behaviours share (internal).
 
 #include <array>
+#include <algorithm>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "prehend/behaviors/behavior.h"
@@ -39,6 +41,27 @@ inline SensorId palm_sensor(const Hand& hand) { return hand.first_sensor + 20; }
 /// Whether a sensor is one of the hand's 21 (hand_sensors.h).
 inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
   return sensor >= hand.first_sensor && sensor <= palm_sensor(hand);
+}
+
+/// The trunk's forward flexion, in the order a lean uses it: the lumbar and
+/// thoracic spine, then the hip hinge (the pelvis tilting on the hips) where
+/// the body has one (an imported rig may not).
+inline std::vector<DofId> trunk_flexion_dofs(const Body& body) {
+  std::vector<DofId> dofs{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  if (std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion")) dofs.push_back(*hinge);
+  return dofs;
+}
+
+/// A forward lean of `lean` degrees on trunk_flexion_dofs: the spine takes
+/// the first 80 (half at each joint, each within its range: vt6 stops at
+/// 35), the hip hinge the rest, as people bend over a low table with the
+/// spine first and then from the hips. Values added to the state's.
+inline std::vector<double> lean_shares(const std::vector<DofId>& trunk, double lean) {
+  constexpr double kSpineLean = 80.0;
+  std::vector<double> shares(trunk.size(), 0.0);
+  shares[0] = shares[1] = 0.5 * std::min(lean, kSpineLean) * kDeg;
+  if (trunk.size() > 2) shares[2] = std::max(0.0, lean - kSpineLean) * kDeg;
+  return shares;
 }
 
 /// Guards each finger of a move of all of `hand`'s finger DOFs (in

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <optional>
 #include <span>
+#include <tuple>
 
 #include "hand_support.h"
 #include "motion_planner.h"
@@ -539,7 +540,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The first candidate whose grasp and pre-grasp poses the arm reaches with
   // the hand clear of the scene, and a path to them that stays clear;
   // upright first, then leaning forward a little, as people do over a counter.
-  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body);
   const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine, true);
   const Eigen::VectorXd& levers = hand_levers.levers;
   const std::vector<int>& groups = hand_levers.groups;
@@ -548,17 +549,19 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
   std::vector<Eigen::Isometry3d> path;
   // Candidates of every lean, most natural first; leaning costs a little.
-  // Up to 80 deg, half at each spine joint (vt6 stops at its 35, so the
-  // last step is 75 in all): a person leaning over a table's far side, or
-  // down to a coffee table (the body has no hip or knee motion yet).
-  static constexpr double kAllLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0};
-  const std::vector<double> kLeans = only_lean ? std::vector<double>{*only_lean}
-                                               : std::vector<double>(std::begin(kAllLeans), std::end(kAllLeans));
+  // Up to 80 deg in the spine (lean_shares), then up to 60 more from the
+  // hips: a person leaning over a table's far side, or a tall one down to
+  // a low table.
+  static constexpr double kAllLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 95.0, 110.0, 125.0, 140.0};
+  std::vector<double> kLeans;
+  for (double lean : kAllLeans)
+    if (lean <= 80.0 || spine.size() > 2) kLeans.push_back(lean);  // a body without the hinge stops at 80
+  if (only_lean) kLeans = {*only_lean};
   const int kLeanCount = static_cast<int>(kLeans.size());
   std::vector<BodyState> leaned_states;
   // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
   // lean then pose order. The poses come sorted by cost and a lean adds the
-  // same to each, so the five lists are merged as they are consumed: of
+  // same to each, so the lists are merged as they are consumed: of
   // thousands of candidates, a few dozen are ever looked at.
   struct Candidate {
     double cost;
@@ -569,16 +572,22 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   assert(std::is_sorted(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; }));
   for (int l = 0; l < kLeanCount; ++l) {
     BodyState state = now;
-    for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + 0.5 * kLeans[l] * detail::kDeg;
+    const std::vector<double> shares = detail::lean_shares(spine, kLeans[l]);
+    for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + shares[k];
     body.constrain(state.q);
     forward_kinematics(body, state);
     leaned_states.push_back(std::move(state));
   }
   std::vector<std::size_t> cursor(kLeans.size(), 0);
+  // The leans a search draws from: the spine's first, the hip hinge's only
+  // where none of those gets the hand there (a person bends from the hips
+  // for a low table, not for a glass within reach).
+  const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= 80.0; }));
+  int first_lean = 0, end_lean = kSpineLeans;
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
-    for (int l = 0; l < kLeanCount; ++l) {
+    for (int l = first_lean; l < end_lean; ++l) {
       if (cursor[l] == poses.size()) continue;
       const double cost = poses[cursor[l]].cost + lean_cost(kLeans[l]);
       if (best < 0 || cost < best_cost) {
@@ -623,12 +632,27 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   };
   // Two rounds: first every finger on the part; only when no pose has
   // that, poses raised off the support at any stand-off, flatter openings
-  // over it, and wraps whose other fingers rest on the support (the
-  // reported counts are the last round's).
-  for (int round = 0; round < 2 && path.empty(); ++round) {
-  if (round == 1) {
-    if (reachable == 0) break;
-    check.relax(true);
+  // over it, and wraps whose other fingers rest on the support. Both with
+  // the spine's leans, then, when the arm reaches no pose with those, both
+  // with the hip hinge's (the reported counts are the last round's that
+  // reached a pose).
+  struct Search {
+    bool hinge;
+    int round;
+  };
+  std::vector<Search> searches{{false, 0}, {false, 1}};
+  if (kSpineLeans < kLeanCount) searches.insert(searches.end(), {{true, 0}, {true, 1}});
+  std::array<int, 5> reported{};
+  for (const Search& search : searches) {
+  if (!path.empty()) break;
+  const int round = search.round;
+  if (&search != &searches.front()) {
+    if (round == 1 && reachable == 0) continue;
+    if (search.hinge && round == 0 && (reachable > 0 || reported[0] > 0)) break;
+    if (reachable > 0) reported = {reachable, blocked_at, blocked_closing, blocked_pre, blocked_path};
+    check.relax(round == 1);
+    first_lean = search.hinge ? kSpineLeans : 0;
+    end_lean = search.hinge ? kLeanCount : kSpineLeans;
     reachable = blocked_at = blocked_closing = blocked_pre = blocked_path = 0;
     std::fill(cursor.begin(), cursor.end(), 0);
     tried.clear();
@@ -813,6 +837,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     }
   }
   }
+  if (path.empty() && reachable == 0 && reported[0] > 0)
+    std::tie(reachable, blocked_at, blocked_closing, blocked_pre, blocked_path) =
+        std::tuple(reported[0], reported[1], reported[2], reported[3], reported[4]);
   if (path.empty() && reachable > 0) {
     char buf[320];
     std::snprintf(buf, sizeof buf,

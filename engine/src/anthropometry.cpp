@@ -72,7 +72,10 @@ class BodyBuilder {
     const double S = m_.stature;
     const double hip_y = len("hip_height");
     const Vector3d root(0, hip_y, 0);
-    add("humanoid_root", "", root, "", root, 0.0, {});
+    // The root's flexion tilts the pelvis and trunk forward about the line
+    // through the hip centres (at the root's height); the hips flex with it
+    // (a coupling below), so the legs and feet stay where they are.
+    add("humanoid_root", "", root, "", root, 0.0, {{"flexion", Vector3d::UnitX()}});
     add("sacroiliac", "humanoid_root", root, "pelvis", Vector3d(0, len("lumbar_height"), 0), 0.06 * S, {});
     // Spine: +flexion bends forward (+Z), +side_bend to the left (+X), +twist turns to the left.
     const std::vector<std::pair<const char*, Vector3d>> spine{
@@ -85,6 +88,15 @@ class BodyBuilder {
     add("skullbase", "vc7", Vector3d(0, len("chin_height") + 0.01 * S, 0), "skull", Vector3d(0, S, 0), 0.055 * S,
         spine);
 
+    for (char side : {'r', 'l'}) {
+      CouplingDef hinge;
+      hinge.kind = CouplingKind::Proportional;
+      hinge.driver = "humanoid_root.flexion";
+      hinge.dependent = std::string(1, side) + "_hip.flexion";
+      hinge.ratio = 1.0;
+      hinge.source = "this model: a hip hinge keeps the thighs where they stand";
+      def_.couplings.push_back(hinge);
+    }
     for (char side : {'r', 'l'}) {
       const double sx = side == 'r' ? -1.0 : 1.0;  // the right side is at -X
       const std::string s(1, side);

@@ -112,8 +112,9 @@ void write_bvh(const std::string& path, const Body& body, const Recording& recor
   out += "MOTION\nFrames: " + std::to_string(recording.frames.size()) + "\n";
   append(out, "Frame Time: %.9f\n", recording.frame_time);  // 9 digits: 120 Hz stays 120.000000 Hz
   for (const RecordedFrame& f : recording.frames) {
-    // The root carries where the body stands; every other joint its own rotation.
-    const Eigen::Isometry3d root = f.world_from_body * Eigen::Translation3d(body.offset(0));
+    // The root carries where the body stands and its own rotation (the hip
+    // hinge); every other joint its own rotation.
+    const Eigen::Isometry3d root = f.world_from_body * parent_from_joint(body, 0, f.q.data() + body.first_dof(0));
     std::string line = vec(root.translation());
     const Eigen::Vector3d a = zxy_angles(root.linear()) * kRadToDeg;
     line += ' ';

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "prehend/engine/arm_ik.h"
 #include "prehend/engine/error.h"
 #include "prehend/engine/kinematics.h"
@@ -35,6 +37,30 @@ TEST(Anthropometry, SegmentLengthsScaleWithStature) {
                   body.offset(body.joint("vt6")).y() + body.offset(body.joint("vl1")).y() +
                   body.offset(body.joint("humanoid_root")).y(),
               0.818 * 1.60, 1e-12);
+}
+
+TEST(Anthropometry, TheHipHingeTiltsTheTrunkAndLeavesTheFeetWhereTheyStand) {
+  const Body body = make_body({2.05, 0.0, 0.0});
+  BodyState rest(body), hinged(body);
+  forward_kinematics(body, rest);
+  hinged.q[body.dof("humanoid_root.flexion")] = 40.0 * std::numbers::pi / 180.0;
+  body.constrain(hinged.q);
+  forward_kinematics(body, hinged);
+  for (const char* foot : {"r_talocrural", "l_talocrural", "r_knee", "l_knee"}) {
+    const JointId j = body.joint(foot);
+    EXPECT_LT((hinged.world_from_joint[j].translation() - rest.world_from_joint[j].translation()).norm(), 1e-12)
+        << foot;
+    EXPECT_LT(Eigen::Quaterniond(hinged.world_from_joint[j].linear())
+                  .angularDistance(Eigen::Quaterniond(rest.world_from_joint[j].linear())),
+              1e-12)
+        << foot;
+  }
+  // The head goes forward and down, as the trunk turns 40 deg on the hips.
+  const JointId head = body.joint("skullbase");
+  const Eigen::Vector3d moved = hinged.world_from_joint[head].translation() - rest.world_from_joint[head].translation();
+  EXPECT_GT(moved.z(), 0.3);
+  EXPECT_LT(moved.y(), -0.1);
+  EXPECT_NEAR(hinged.q[body.dof("r_hip.flexion")], 40.0 * std::numbers::pi / 180.0, 1e-12);
 }
 
 TEST(Anthropometry, LongerHandGivesProportionallyLongerPhalanges) {

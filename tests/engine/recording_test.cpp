@@ -86,11 +86,15 @@ TEST(BvhExport, AssimpReadsBackEveryJointRotation) {
     }
   }
   EXPECT_LT(worst, 1e-4) << "largest rotation difference (rad)";
-  // The root carries where the body stands.
+  // The root carries where the body stands and its own rotation (the hip hinge).
   const aiNodeAnim* root = channels.at("humanoid_root");
-  const Eigen::Vector3d p = (rec.frames[3].world_from_body * Eigen::Translation3d(body.offset(0))).translation();
-  EXPECT_NEAR(root->mPositionKeys[3].mValue.x, p.x(), 1e-5);
-  EXPECT_NEAR(root->mPositionKeys[3].mValue.y, p.y(), 1e-5);
+  const Eigen::Isometry3d world_from_root =
+      rec.frames[3].world_from_body * parent_from_joint(body, 0, rec.frames[3].q.data() + body.first_dof(0));
+  ASSERT_GT(std::abs(rec.frames[3].q[body.dof("humanoid_root.flexion")]), 1e-3);
+  EXPECT_NEAR(root->mPositionKeys[3].mValue.x, world_from_root.translation().x(), 1e-5);
+  EXPECT_NEAR(root->mPositionKeys[3].mValue.y, world_from_root.translation().y(), 1e-5);
+  const aiQuaternion& r = root->mRotationKeys[3].mValue;
+  EXPECT_LT(Eigen::Quaterniond(r.w, r.x, r.y, r.z).angularDistance(Eigen::Quaterniond(world_from_root.linear())), 1e-4);
   fs::remove(path);
 }
 

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "prehend/behaviors/grasp_frames.h"
@@ -350,6 +351,42 @@ TEST(Plans, OneHandCannotHoldTheLargeBoxTwoHandsDo) {
   const RunResult b = run_plan(both);
   EXPECT_TRUE(b.success) << b.failure;
   EXPECT_LE(b.recording.max_penetration(), both.scene.tolerance + kBreachSlack);
+}
+
+// The largest hip-hinge flexion (deg) of a run, and how far any ankle
+// moved from where it stood at the start (m).
+std::pair<double, double> hinge_and_foot_travel(const RunResult& r) {
+  const Body& body = r.body;
+  const DofId hinge = body.dof("humanoid_root.flexion");
+  BodyState s(body);
+  double most = 0.0, travel = 0.0;
+  std::vector<Eigen::Vector3d> start;
+  for (const RecordedFrame& f : r.recording.frames) {
+    s.q = f.q;
+    s.world_from_body = f.world_from_body;
+    forward_kinematics(body, s);
+    most = std::max(most, f.q[hinge] * 180.0 / std::numbers::pi);
+    std::vector<Eigen::Vector3d> ankles;
+    for (const char* j : {"r_talocrural", "l_talocrural"}) ankles.push_back(s.world_from_joint[body.joint(j)].translation());
+    if (start.empty()) start = ankles;
+    for (std::size_t k = 0; k < ankles.size(); ++k) travel = std::max(travel, (ankles[k] - start[k]).norm());
+  }
+  return {most, travel};
+}
+
+TEST(Plans, ATallPersonBendsFromTheHipsForALowTableAndNotForAGlassInReach) {
+  const Plan low = load_plan(std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans/body_205_hand220_glass_low.xml");
+  const RunResult r = run_plan(low);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_LE(r.recording.max_penetration(), low.scene.tolerance + kBreachSlack);
+  const auto [hinged, feet_moved] = hinge_and_foot_travel(r);
+  EXPECT_GT(hinged, 10.0) << "the spine alone does not reach the glass at his knee height";
+  EXPECT_LT(feet_moved, 1e-9) << "the feet stay where they stand";
+  // The glass within reach of the spine's lean: no hip hinge.
+  const Plan glass = load_plan(kExamples + "/take_glass.xml");
+  const RunResult g = run_plan(glass);
+  ASSERT_TRUE(g.success) << g.failure;
+  EXPECT_EQ(hinge_and_foot_travel(g).first, 0.0);
 }
 
 TEST(Examples, TheBallIsHeldInForceClosure) {

@@ -92,7 +92,8 @@ TEST(SavedRun, RefusesWhatItCannotRead) {
   EXPECT_NE(error_of(cut.substr(0, cut.rfind('\n') + 1)).find("frames"), std::string::npos);
   // A different DOF count: the body model or the plan changed since.
   std::string stale = good;
-  stale.replace(stale.find("dofs 77"), 7, "dofs 76");
+  const std::size_t dofs_at = stale.find("\ndofs ") + 1;
+  stale.replace(dofs_at, stale.find('\n', dofs_at) - dofs_at, "dofs 1");
   EXPECT_NE(error_of(stale).find("run.prehend:4: the plan or its scene changed since this run"), std::string::npos);
   fs::remove(f.dir / "run.prehend");
   try {
