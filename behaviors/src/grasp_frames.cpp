@@ -113,6 +113,31 @@ Eigen::Isometry3d palm_pose(char side, const Eigen::Vector3d& n, const Eigen::Ve
   return t;
 }
 
+// Where a type's digits close onto, in the palm frame (palm_frame's axes),
+// across the palm (the component along the palm normal dropped): midway
+// between the thumb's tip and the other fingertips' centre in the closed
+// posture, the two virtual fingers that oppose each other on the part.
+Eigen::Vector3d fingertip_centre(const Body& body, char side, const GraspType& type) {
+  const BodyState s = hand_in_posture(body, side, hand_postures(body, side, type).closed);
+  const Eigen::Isometry3d tool_from_world =
+      (s.world_from_joint[body.joint(std::string(1, side) + "_radiocarpal")] * palm_frame(body, side)).inverse();
+  static const char* const kChains[] = {"thumb", "index", "middle", "ring", "little"};
+  auto tip = [&](int f) {
+    const Chain& c = body.chain(std::string(1, side) + "_" + kChains[f - 1]);
+    return Eigen::Vector3d(tool_from_world * (s.world_from_joint[c.tip] * c.tip_point));
+  };
+  Eigen::Vector3d fingers = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int f : type.active_fingers)
+    if (f > 1) {
+      fingers += tip(f);
+      ++count;
+    }
+  Eigen::Vector3d centre = count == 0 ? tip(1) : Eigen::Vector3d(0.5 * (tip(1) + fingers / count));
+  centre.x() = 0.0;
+  return centre;
+}
+
 std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& state, char side,
                                          const SceneObject& object, const GraspPart& part, const GraspType& type) {
   const Eigen::Isometry3d world_from_part = object.world_from_object * part.object_from_part;
@@ -158,15 +183,25 @@ std::vector<GraspTarget> palm_candidates(const Body& body, const BodyState& stat
     const Eigen::Vector3d n = -axis;
     const double distance = support_distance(part.primitive, part_from_world * (-n)) + type.palm_clearance;
     const Eigen::Vector3d u = horizontal.norm() > 0.5 ? horizontal : Eigen::Vector3d(axis.unitOrthogonal());
+    // The pre-shape's fingertips spread round a circle whose centre is
+    // under the fingers, not under the palm: the palm sits back from the
+    // disk's centre by that much (the fingertips' centre across the palm),
+    // and a little nearer or further; up to 4.5 cm higher, for the digits
+    // that point down at the disk (the thumb of a precision disk).
+    const Eigen::Vector3d tips_across = fingertip_centre(body, side, type);
+    for (double back : {0.0, -0.015, 0.015})
+    for (double higher : {0.0, 0.015, 0.03, 0.045})
     for (int k = 0; k < 24; ++k) {
       const Eigen::Vector3d fingers = Eigen::AngleAxisd(k * 15.0 * kDeg, n) * u;
       // The thumb that makes palm_pose's fingers these.
       const Eigen::Vector3d thumb = side == 'l' ? Eigen::Vector3d(n.cross(fingers)) : Eigen::Vector3d(fingers.cross(n));
       GraspTarget t;
       t.wrist_from_tool = wrist_from_tool;
-      t.world_from_tool = palm_pose(side, n, thumb, centre - distance * n);
+      t.world_from_tool = palm_pose(side, n, thumb, Eigen::Vector3d::Zero());
+      const Eigen::Vector3d tips = t.world_from_tool.linear() * tips_across;
+      t.world_from_tool.translation() = centre - (distance + higher) * n - tips + back * fingers;
       t.approach = n;
-      t.cost = std::acos(std::clamp(fingers.dot(u), -1.0, 1.0));
+      t.cost = std::acos(std::clamp(fingers.dot(u), -1.0, 1.0)) + 10.0 * (std::abs(back) + higher);
       out.push_back(std::move(t));
     }
     return most_natural_first(std::move(out));
