@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
+#include <variant>
 
 #include "prehend/behaviors/dichotomy.h"
 #include "hand_support.h"
@@ -200,6 +202,47 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
   return JointPath(std::move(waypoints), std::vector<double>(static_cast<std::size_t>(samples), 1.0));
 }
 
+// The lowest point of `object` at `pose` over the footprint (x, z) of the
+// box `under`: a mesh's vertices over it, else its tight bounds (a
+// primitive over its edge counts whole); none when no vertex is over it.
+std::optional<double> lowest_over(const SceneObject& object, const Eigen::Isometry3d& pose,
+                                  const Eigen::AlignedBox3d& under) {
+  const Eigen::AlignedBox3d bounds = placed_bounds(object.shape, pose);
+  if (bounds.max().x() <= under.min().x() || under.max().x() <= bounds.min().x() || bounds.max().z() <= under.min().z() ||
+      under.max().z() <= bounds.min().z())
+    return std::nullopt;
+  const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&object.shape);
+  if (!mesh) return bounds.min().y();
+  std::optional<double> lowest;
+  for (const Eigen::Vector3d& v : (*mesh)->vertices) {
+    const Eigen::Vector3d w = pose * v;
+    if (w.x() < under.min().x() || w.x() > under.max().x() || w.z() < under.min().z() || w.z() > under.max().z()) continue;
+    lowest = std::min(lowest.value_or(w.y()), w.y());
+  }
+  return lowest;
+}
+
+// The support an object held at `pose` comes down on: of the supports under
+// it, the one whose top is nearest below its lowest point over it (down to
+// `above` m into it: an object settling from just below). gap: how far
+// it is to go down (m); top -1e9 when it is over none.
+struct Landing {
+  double top = -1e9;
+  double gap = 0.0;
+};
+Landing landing_below(const BehaviorContext& ctx, ObjectId held, const Eigen::Isometry3d& pose, double above = 1e-3) {
+  Landing best;
+  for (const SceneObject& o : ctx.scene.objects) {
+    if (!o.support || &o == &ctx.scene.objects[held]) continue;
+    const Eigen::AlignedBox3d support = placed_bounds(o.shape, o.world_from_object);
+    const std::optional<double> lowest = lowest_over(ctx.scene.objects[held], pose, support);
+    if (!lowest) continue;
+    const double gap = *lowest - support.max().y();
+    if (gap >= -above && (best.top <= -1e9 || gap < best.gap)) best = {support.max().y(), gap};
+  }
+  return best;
+}
+
 // The horizontal direction out of the neighbours the hand's sensors touch
 // (not the object it holds, not a support), unit; zero when it touches none.
 Eigen::Vector3d away_from_neighbours(const BehaviorContext& ctx, const Hand& hand) {
@@ -223,7 +266,8 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   // the arm can follow that (not when it is at full stretch over a table),
   // and not when both hands carry the object: each arm's path is planned
   // for the trunk it has, and one hand's straightening would move the other.
-  const std::vector<DofId> spine = detail::trunk_flexion_dofs(*ctx.actor.body);
+  const std::vector<DofId> spine =
+      detail::trunk_flexion_dofs(*ctx.actor.body, detail::hinge_bent(*ctx.actor.body, ctx.actor.state->q));
   std::vector<double> goal;
   for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
   const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
@@ -285,25 +329,35 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   if (!hand.held) return fail(ctx, OutcomeKind::ObjectNotHeld, "nothing to place");
   held_ = *hand.held;
-  // Aim a little below the highest support under the object, so that the
+  // Aim a little below the support the object comes down on, so that the
   // minimum-jerk descent is slow when it touches.
   const SceneObject& held = ctx.scene.objects[held_];
-  const double bottom = transformed_bounds(held.local_bounds(), ctx.world.object_pose(held_)).min().y();
-  double top = -1e9;  // the highest support top below the object
-  for (const SceneObject& o : ctx.scene.objects) {
-    if (!o.support) continue;
-    const double support = transformed_bounds(o.local_bounds(), o.world_from_object).max().y();
-    if (support <= bottom + 1e-3) top = std::max(top, support);
-  }
-  const double drop = top > -1e9 ? std::min(p_.max_drop, bottom - top + 0.005) : p_.max_drop;
+  const Landing landing = landing_below(ctx, held_, ctx.world.object_pose(held_));
+  const double top = landing.top;
+  const double drop = top > -1e9 ? std::min(p_.max_drop, landing.gap + 0.005) : p_.max_drop;
   support_top_ = top;
-  // Where the arm alone cannot set the object down (the lift straightened
-  // the trunk that leant to reach it), the trunk leans forward again while
-  // the hand goes down, the least of 0-20 deg per spine joint that lets the
-  // arm reach the end of the descent.
+  // Straight down along a path checked clear of the scene (as the lift's),
+  // to just below touching, so that the object meets the support at the
+  // slow end of the descent; where the arm alone cannot set it down (the
+  // lift straightened the trunk that leant to reach it), the trunk leans
+  // forward again on the way, the least of 5-30 deg per spine joint.
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
   const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};  // not the hips
+  if (top > -1e9) {
+    const Eigen::Vector3d down(0, -(landing.gap + 0.4 * ctx.world.tolerance()), 0);
+    for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) {
+      std::vector<double> to;
+      for (DofId d : spine) to.push_back(std::min(state.q[d] + lean * detail::kDeg, body.dof_max(d)));
+      JointPath path = plan_carry(ctx, hand, down, spine, to);
+      if (path.empty()) continue;
+      std::vector<DofId> dofs = hand.arm->dofs;
+      dofs.insert(dofs.end(), spine.begin(), spine.end());
+      lower_ = run(ctx, std::make_unique<JointPathProgram>("lower " + held.name, std::move(dofs), std::move(path), p_.duration));
+      return;
+    }
+  }
+  // Else tracked tick by tick as far as the arm follows.
   Eigen::Isometry3d goal = wrist_pose(ctx, hand);
   goal.translation().y() -= drop;
   const ArmIk ik(body, *hand.arm);
@@ -332,12 +386,10 @@ void PlaceBehavior::settle(BehaviorContext& ctx) {
   // point is put on the support's top (it keeps its tilt; standing it upright
   // would push it into the fingers that just let go).
   if (support_top_ <= -1e9) return;
-  {
-    Eigen::Isometry3d pose = ctx.world.object_pose(held_);
-    const double bottom = transformed_bounds(ctx.scene.objects[held_].local_bounds(), pose).min().y();
-    if (std::abs(bottom - support_top_) < 0.02) pose.translation().y() -= bottom - support_top_;
-    ctx.world.set_object_pose(held_, pose);
-  }
+  Eigen::Isometry3d pose = ctx.world.object_pose(held_);
+  const Landing landing = landing_below(ctx, held_, pose, 0.02);
+  if (landing.top > -1e9 && std::abs(landing.gap) < 0.02) pose.translation().y() -= landing.gap;
+  ctx.world.set_object_pose(held_, pose);
 }
 
 void PlaceBehavior::on_update(BehaviorContext& ctx) {
@@ -385,7 +437,7 @@ JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<Dof
   const Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body);
+  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body, detail::hinge_bent(body, now.q));
   const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
   HandPathCheck valid(ctx, hand, dofs);
   const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
@@ -441,7 +493,7 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
   std::vector<DofId> dofs = hand.arm->dofs;
-  for (DofId d : detail::trunk_flexion_dofs(body)) dofs.push_back(d);
+  for (DofId d : detail::trunk_flexion_dofs(body, detail::hinge_bent(body, state.q))) dofs.push_back(d);
   if (!hand.held)
     for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);

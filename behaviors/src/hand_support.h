@@ -44,12 +44,19 @@ inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
 }
 
 /// The trunk's forward flexion, in the order a lean uses it: the lumbar and
-/// thoracic spine, then the hip hinge (the pelvis tilting on the hips) where
-/// the body has one (an imported rig may not).
-inline std::vector<DofId> trunk_flexion_dofs(const Body& body) {
+/// thoracic spine, then, `with_hinge`, the hip hinge (the pelvis tilting on
+/// the hips) where the body has one (an imported rig may not). Paths leave
+/// the hinge out unless they move it: it moves the whole body above the
+/// hips, so a check of a path over it poses all of it.
+inline std::vector<DofId> trunk_flexion_dofs(const Body& body, bool with_hinge) {
   std::vector<DofId> dofs{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
-  if (std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion")) dofs.push_back(*hinge);
+  if (std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion"); hinge && with_hinge) dofs.push_back(*hinge);
   return dofs;
+}
+/// Whether the hip hinge is bent in q (a path from there moves it back).
+inline bool hinge_bent(const Body& body, const Eigen::VectorXd& q) {
+  const std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion");
+  return hinge && q[*hinge] != 0.0;
 }
 
 /// A forward lean of `lean` degrees on trunk_flexion_dofs: the spine takes

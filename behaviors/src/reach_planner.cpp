@@ -540,10 +540,14 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The first candidate whose grasp and pre-grasp poses the arm reaches with
   // the hand clear of the scene, and a path to them that stays clear;
   // upright first, then leaning forward a little, as people do over a counter.
-  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body);
-  const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine, true);
-  const Eigen::VectorXd& levers = hand_levers.levers;
-  const std::vector<int>& groups = hand_levers.groups;
+  // The trunk's DOFs a lean moves (lean_shares), and those a path moves:
+  // the hinge only for the hip hinge's leans, or back from one.
+  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body, true);
+  const bool bent = detail::hinge_bent(body, now.q);
+  const std::vector<DofId> spine_moved = detail::trunk_flexion_dofs(body, bent);
+  const std::vector<DofId>& spine_hinged = spine;
+  const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine_moved, true);
+  const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine_hinged, true);
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
@@ -612,15 +616,18 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   auto try_way = [&](const WayTarget& d, bool use_planner) {
     const ArmIk ik(body, *hand.arm, d.c.wrist_from_tool);
     const HandPostures& postures = variants[d.variant].postures;
-    WayQuery way_query{check, body, now, leaned_states[d.lean], ik, spine, finger_dofs, current, postures.wide,
-                       postures.preshape, d.q_pre, d.pre, d.c.world_from_tool, levers, groups, ctx.world.tolerance(),
-                       d.seed, use_planner};
+    const bool hinged = kLeans[d.lean] > 80.0 || bent;
+    const std::vector<DofId>& path_spine = hinged ? spine_hinged : spine_moved;
+    const HandLevers& levers = hinged ? hinged_levers : hand_levers;
+    WayQuery way_query{check, body, now, leaned_states[d.lean], ik, path_spine, finger_dofs, current, postures.wide,
+                       postures.preshape, d.q_pre, d.pre, d.c.world_from_tool, levers.levers, levers.groups,
+                       ctx.world.tolerance(), d.seed, use_planner};
     std::optional<JointPath> way = plan_way(way_query);
     if (!way) return false;
     path = {d.pre, d.c.world_from_tool};
     plan.trajectory = std::move(*way);
     plan.dofs = hand.arm->dofs;
-    plan.dofs.insert(plan.dofs.end(), spine.begin(), spine.end());
+    plan.dofs.insert(plan.dofs.end(), path_spine.begin(), path_spine.end());
     plan.dofs.insert(plan.dofs.end(), finger_dofs.begin(), finger_dofs.end());
     plan.planned = way_query.planned;
     plan.target = d.c;

@@ -117,4 +117,28 @@ Eigen::AlignedBox3d transformed_bounds(const Eigen::AlignedBox3d& box, const Eig
   return out;
 }
 
+Eigen::AlignedBox3d placed_bounds(const Shape& shape, const Eigen::Isometry3d& pose) {
+  if (const auto* mesh = std::get_if<std::shared_ptr<const TriangleMesh>>(&shape)) {
+    Eigen::AlignedBox3d out;
+    for (const Eigen::Vector3d& v : (*mesh)->vertices) out.extend(pose * v);
+    return out;
+  }
+  const Primitive& p = std::get<Primitive>(shape);
+  // The extent along world axis k: the support function of the primitive
+  // in the direction R^T e_k (R's row k).
+  const Eigen::Matrix3d& r = pose.linear();
+  Eigen::Vector3d half;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d d = r.row(k).transpose();
+    const double across = std::sqrt(std::max(0.0, 1.0 - d.y() * d.y()));  // |d| off the Y axis
+    switch (p.kind) {
+      case PrimitiveKind::Box: half[k] = d.cwiseAbs().dot(p.half_extents); break;
+      case PrimitiveKind::Sphere: half[k] = p.radius; break;
+      case PrimitiveKind::Cylinder: half[k] = p.half_height * std::abs(d.y()) + p.radius * across; break;
+      case PrimitiveKind::Capsule: half[k] = p.half_height * std::abs(d.y()) + p.radius; break;
+    }
+  }
+  return Eigen::AlignedBox3d(pose.translation() - half, pose.translation() + half);
+}
+
 }  // namespace prehend

@@ -12,6 +12,7 @@ add_executable(engine_tests
   grasp_quality_test.cpp
   rig_import_test.cpp
   animation_export_test.cpp
+  shape_test.cpp
 )
 find_package(assimp REQUIRED)
 target_link_libraries(engine_tests PRIVATE prehend::engine assimp::assimp GTest::gtest_main)

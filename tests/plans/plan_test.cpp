@@ -389,6 +389,31 @@ TEST(Plans, ATallPersonBendsFromTheHipsForALowTableAndNotForAGlassInReach) {
   EXPECT_EQ(hinge_and_foot_travel(g).first, 0.0);
 }
 
+TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
+  // The handle sticks out 10 cm over the front edge and sags below the
+  // bench's top there: the head and the handle over the bench land on it.
+  const Plan plan = parse_plan("<plan version=\"1\" scene=\"../scenes/seq_workshop.xml\" time_limit=\"15s\">"
+                               "<take object=\"hammer\" part=\"handle\"/><place/></plan>",
+                               "t.xml", std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+  const ObjectId hammer = 1, bench = 0;
+  ASSERT_EQ(plan.scene.objects[hammer].name, "hammer");
+  ASSERT_EQ(plan.scene.objects[bench].name, "table");
+  const Eigen::Isometry3d at = r.recording.frames.back().objects.at(hammer);
+  const auto& mesh = *std::get<std::shared_ptr<const TriangleMesh>>(plan.scene.objects[hammer].shape);
+  const Eigen::AlignedBox3d top = placed_bounds(plan.scene.objects[bench].shape, plan.scene.objects[bench].world_from_object);
+  double lowest_over_bench = 1e9, lowest = 1e9;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    const Eigen::Vector3d w = at * v;
+    lowest = std::min(lowest, w.y());
+    if (w.z() >= top.min().z() && w.z() <= top.max().z()) lowest_over_bench = std::min(lowest_over_bench, w.y());
+  }
+  EXPECT_NEAR(lowest_over_bench, top.max().y(), 1e-3) << "resting on the bench, neither floating nor sunk";
+  EXPECT_LT(lowest, top.max().y() - 1e-3) << "the overhang reaches lower than the top (what the test is about)";
+}
+
 TEST(Examples, TheBallIsHeldInForceClosure) {
   const Plan plan = load_plan(kExamples + "/take_ball.xml");
   const RunResult r = run_plan(plan);

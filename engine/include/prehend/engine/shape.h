@@ -57,4 +57,10 @@ Eigen::AlignedBox3d shape_bounds(const Shape& shape);
 /// The axis-aligned box around `box` placed at `pose` (its 8 corners moved).
 Eigen::AlignedBox3d transformed_bounds(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& pose);
 
+/// The tight axis-aligned bounds of a shape placed at `pose`: a mesh's
+/// vertices moved, a primitive's extent along each world axis. (The box
+/// round its own bounds, moved, is looser once the shape is turned: a
+/// tilted hammer's would float above the table it is set on.)
+Eigen::AlignedBox3d placed_bounds(const Shape& shape, const Eigen::Isometry3d& pose);
+
 }  // namespace prehend
