@@ -317,7 +317,10 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // The approach from a pre-grasp posture: IK along the straight line,
   // tracked from it, the fingers going from wide to the pre-shape; empty
   // when the arm cannot follow it or it is not clear.
-  // The hand may come to rest on the support at the end of the approach.
+  // The hand may come to rest on the support over the second half of the
+  // approach, within half the tolerance (ClearanceCheck::blocker): a hand
+  // coming in along the counter to a mug's handle slides its little finger
+  // on it, as a person's does.
   const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
                              w.levers, w.groups, w.max_step};
   auto approach_from = [&](const Eigen::VectorXd& q_pre) {
@@ -333,8 +336,8 @@ std::optional<JointPath> plan_way(WayQuery& w) {
       approach.push_back(full(q, fingers));
     }
     for (std::size_t k = 0; k + 1 < approach.size(); ++k) {
-      const bool last = k + 2 == approach.size();
-      if (!(last ? resting : on_way).clear(approach[k], approach[k + 1])) return std::vector<Eigen::VectorXd>{};
+      const bool second_half = 2 * (k + 1) >= approach.size();
+      if (!(second_half ? resting : on_way).clear(approach[k], approach[k + 1])) return std::vector<Eigen::VectorXd>{};
     }
     return approach;
   };
