@@ -99,6 +99,13 @@ bool lies_flat(const SceneObject& object, const GraspPart& part) {
   return std::abs(r.col(thinnest).y()) > 0.866;
 }
 
+// A cylinder lying down: its axis within 30 deg of the horizontal.
+bool lies_along(const SceneObject& object, const GraspPart& part) {
+  if (part.primitive.kind != PrimitiveKind::Cylinder) return false;
+  const Eigen::Matrix3d r = (object.world_from_object * part.object_from_part).linear();
+  return std::abs(r.col(1).y()) < 0.5;
+}
+
 }  // namespace
 
 GraspChoiceConfig GraspChoiceConfig::parse(const std::string& xml, const std::string& file_name) {
@@ -202,6 +209,11 @@ GraspChoice choose_grasp(const SceneObject& object, const GraspPart& part, const
 
   if (s.kind == "cylinder" && s.diameter < c.thin_max_diameter * B && !power)
     return decide("thumb-index-pinch", "thin", by_mass + format_text("; Ø %.2f B < %.2f B", s.diameter / B, c.thin_max_diameter));
+  // A light handle lying on the table (a marker) is picked up by the pads
+  // from above, not wrapped: the fingers cannot get under it.
+  if (s.kind == "cylinder" && !power && lies_along(object, part) && s.diameter <= c.small_wrap_max_diameter * B)
+    return decide("thumb-2-finger", "light, lying",
+                  by_mass + format_text("; Ø %.2f B ≤ %.2f B, lying: pinched from above", s.diameter / B, c.small_wrap_max_diameter));
 
   if (s.kind == "sphere") {
     if (power) return decide("power-sphere", "sphere", by_mass);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <set>
 
 #include "prehend/behaviors/grasp_choice.h"
@@ -61,7 +62,10 @@ TEST(GraspChoice, TableOfObjects) {
       variant("water jug", 8.0, Primitive::cylinder(0.075, 0.25)),
       variant("crate", 40.0, Primitive::box({0.5, 0.3, 0.4})),
       variant("card on edge", 0.005, Primitive::box({0.0856, 0.054, 0.00076})),
+      variant("lying marker", 0.02, Primitive::cylinder(0.009, 0.135)),
   };
+  // Lying on the desk, pointing left: its axis horizontal.
+  variants.back().world_from_object = Eigen::Isometry3d(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
   auto find = [&](const std::string& name) -> const SceneObject& {
     for (const Scene* s : {&kitchen, &workshop})
       if (const SceneObject* o = s->find_object(name)) return *o;
@@ -104,6 +108,7 @@ TEST(GraspChoice, TableOfObjects) {
       {"small box", "whole", kMedium, "thumb-2-finger", false, "precision, by length"},
       {"tea box", "whole", kMedium, "thumb-3-finger", false, "precision, by length"},
       {"screwdriver", "whole", kMedium, "light-tool-wrap", false, "light handle"},
+      {"lying marker", "whole", kMedium, "thumb-2-finger", false, "light, lying"},
       {"steel bar", "whole", kMedium, "small-diameter-wrap", false, "power, thin"},
       {"big jar", "whole", kMedium, "large-diameter-wrap", false, "power, thick"},
       {"water jug", "whole", kMedium, "large-diameter-wrap", true, "too heavy"},
