@@ -267,7 +267,7 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   // and not when both hands carry the object: each arm's path is planned
   // for the trunk it has, and one hand's straightening would move the other.
   const std::vector<DofId> spine =
-      detail::trunk_flexion_dofs(*ctx.actor.body, detail::hinge_bent(*ctx.actor.body, ctx.actor.state->q));
+      trunk_flexion_dofs(*ctx.actor.body, detail::hinge_bent(*ctx.actor.body, ctx.actor.state->q));
   std::vector<double> goal;
   for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
   const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
@@ -343,7 +343,7 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   // forward again on the way, the least of 5-30 deg per spine joint.
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
-  const std::vector<DofId> spine{body.dof("vl1.flexion"), body.dof("vt6.flexion")};  // not the hips
+  const std::vector<DofId> spine = trunk_flexion_dofs(body, false);  // not the hips
   if (top > -1e9) {
     const Eigen::Vector3d down(0, -(landing.gap + 0.4 * ctx.world.tolerance()), 0);
     for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) {
@@ -437,7 +437,7 @@ JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<Dof
   const Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body, detail::hinge_bent(body, now.q));
+  const std::vector<DofId> spine = trunk_flexion_dofs(body, detail::hinge_bent(body, now.q));
   const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
   HandPathCheck valid(ctx, hand, dofs);
   const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
@@ -493,7 +493,7 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
   std::vector<DofId> dofs = hand.arm->dofs;
-  for (DofId d : detail::trunk_flexion_dofs(body, detail::hinge_bent(body, state.q))) dofs.push_back(d);
+  for (DofId d : trunk_flexion_dofs(body, detail::hinge_bent(body, state.q))) dofs.push_back(d);
   if (!hand.held)
     for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);

@@ -9,6 +9,7 @@
 
 #include "prehend/behaviors/behavior.h"
 #include "prehend/behaviors/grasp_types.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend::detail {
@@ -43,17 +44,10 @@ inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
   return sensor >= hand.first_sensor && sensor <= palm_sensor(hand);
 }
 
-/// The trunk's forward flexion, in the order a lean uses it: the lumbar and
-/// thoracic spine, then, `with_hinge`, the hip hinge (the pelvis tilting on
-/// the hips) where the body has one (an imported rig may not). Paths leave
-/// the hinge out unless they move it: it moves the whole body above the
-/// hips, so a check of a path over it poses all of it.
-inline std::vector<DofId> trunk_flexion_dofs(const Body& body, bool with_hinge) {
-  std::vector<DofId> dofs{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
-  if (std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion"); hinge && with_hinge) dofs.push_back(*hinge);
-  return dofs;
-}
-/// Whether the hip hinge is bent in q (a path from there moves it back).
+/// Whether the hip hinge is bent in q. A path moves the hinge
+/// (trunk_flexion_dofs(body, true)) only when it bends it or starts bent: it
+/// moves the whole body above the hips, so a check of a path over it poses
+/// all of it.
 inline bool hinge_bent(const Body& body, const Eigen::VectorXd& q) {
   const std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion");
   return hinge && q[*hinge] != 0.0;

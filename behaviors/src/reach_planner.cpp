@@ -545,9 +545,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // upright first, then leaning forward a little, as people do over a counter.
   // The trunk's DOFs a lean moves (lean_shares), and those a path moves:
   // the hinge only for the hip hinge's leans, or back from one.
-  const std::vector<DofId> spine = detail::trunk_flexion_dofs(body, true);
+  const std::vector<DofId> spine = trunk_flexion_dofs(body, true);
   const bool bent = detail::hinge_bent(body, now.q);
-  const std::vector<DofId> spine_moved = detail::trunk_flexion_dofs(body, bent);
+  const std::vector<DofId> spine_moved = trunk_flexion_dofs(body, bent);
   const std::vector<DofId>& spine_hinged = spine;
   const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine_moved, true);
   const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine_hinged, true);

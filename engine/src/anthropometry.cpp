@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "prehend/engine/error.h"
 
@@ -273,6 +274,12 @@ Body make_body(const Measurements& requested, const BodyParameters& parameters) 
 std::vector<std::string> finger_chain_names(char side) {
   const std::string s(1, side);
   return {s + "_thumb", s + "_index", s + "_middle", s + "_ring", s + "_little"};
+}
+
+std::vector<DofId> trunk_flexion_dofs(const Body& body, bool with_hinge) {
+  std::vector<DofId> dofs{body.dof("vl1.flexion"), body.dof("vt6.flexion")};
+  if (std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion"); hinge && with_hinge) dofs.push_back(*hinge);
+  return dofs;
 }
 
 Measurements measurements_for_hand_length(double hand_length) {

@@ -47,6 +47,12 @@ Body make_body(const Measurements& requested = {},
 /// Names of the hand chains of one side, thumb first: "r_thumb", "r_index", ...
 std::vector<std::string> finger_chain_names(char side);
 
+/// The trunk's forward flexion DOFs, in the order a lean uses them: the
+/// lumbar and thoracic spine ("vl1.flexion", "vt6.flexion"), then,
+/// `with_hinge`, the hip hinge ("humanoid_root.flexion": the pelvis tilting
+/// on the hips) where the body has one (an imported rig may not).
+std::vector<DofId> trunk_flexion_dofs(const Body& body, bool with_hinge = true);
+
 /// The reference body's proportions (make_body() at 1.75 m: a hand 0.189 m
 /// long and 0.0875 m broad), by which a hand length alone sets a human: for
 /// populations of hand sizes (sweeps, synthesised glove recordings).
