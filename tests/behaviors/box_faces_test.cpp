@@ -300,5 +300,47 @@ TEST(BoxFaces, PinchLeavesOutFacesAgainstTheRestOfTheObject) {
   for (const GraspTarget& t : targets) EXPECT_LT(std::abs(t.across.x()), 0.5) << t.describe();
 }
 
+// A jar lid lying on the table, taken as a precision disk: the palm faces
+// down its axis, set back from the lid's centre so that the digits close
+// round the rim (midway between the closed thumb's tip and the fingers' is
+// on the axis), not so that the palm's centre is over it.
+TEST(DiskCandidates, PutTheDigitsRoundTheRimNotThePalmOverTheCentre) {
+  const Body body = make_body();
+  BodyState state(body);
+  forward_kinematics(body, state);
+  SceneObject lid;
+  lid.name = "jar_lid";
+  lid.shape = Primitive::cylinder(0.038, 0.012);
+  lid.world_from_object = placed(Eigen::Vector3d(-0.06, 0.756, 0.52));
+  GraspPart part;
+  part.name = "whole";
+  part.primitive = std::get<Primitive>(lid.shape);
+  lid.parts.push_back(part);
+  const GraspType& disk = find_grasp_type("precision-disk");
+  const std::vector<GraspTarget> targets = grasp_candidates(body, state, 'r', lid, part, disk);
+  ASSERT_FALSE(targets.empty());
+  const HandPostures postures = hand_postures(body, 'r', disk);
+  const BodyState closed = hand_in_posture(body, 'r', postures.closed);
+  const Eigen::Isometry3d tool_in_closed =
+      closed.world_from_joint[body.joint("r_radiocarpal")] * palm_frame(body, 'r');
+  auto tip = [&](const char* chain) {
+    const Chain& c = body.chain(chain);
+    return Eigen::Vector3d(tool_in_closed.inverse() * (closed.world_from_joint[c.tip] * c.tip_point));
+  };
+  const Eigen::Vector3d fingers = (tip("r_index") + tip("r_middle") + tip("r_ring") + tip("r_little")) / 4.0;
+  const Eigen::Vector3d digits = 0.5 * (tip("r_thumb") + fingers);
+  const Eigen::Vector3d centre = lid.world_from_object.translation();
+  for (const GraspTarget& t : targets) {
+    EXPECT_GT(t.world_from_tool.linear().col(0).dot(-kUp), 0.999) << "the palm faces down the lid's axis";
+    if (t.cost > targets.front().cost + 1e-9) continue;  // the candidates at the digits' own centre
+    Eigen::Vector3d at = t.world_from_tool * Eigen::Vector3d(0, digits.y(), digits.z());
+    at.y() = centre.y();
+    EXPECT_LT((at - centre).norm(), 1e-9) << "the digits close round the lid's axis";
+    Eigen::Vector3d palm = t.world_from_tool.translation();
+    palm.y() = centre.y();
+    EXPECT_GT((palm - centre).norm(), 0.01) << "the palm sits back from the centre";
+  }
+}
+
 }  // namespace
 }  // namespace prehend
