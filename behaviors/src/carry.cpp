@@ -346,13 +346,22 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
   const std::vector<DofId> spine = trunk_flexion_dofs(body, false);  // not the hips
   if (top > -1e9) {
     const Eigen::Vector3d down(0, -(landing.gap + 0.4 * ctx.world.tolerance()), 0);
-    for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) {
+    // The spine's leans, then (a tall person over a low table) the hips'
+    // too, 10-50 deg more, as the reach does where the spine is not enough.
+    const std::vector<DofId> trunk = trunk_flexion_dofs(body, true);
+    std::vector<std::pair<double, double>> leans;  // (per spine joint, at the hips), deg
+    for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) leans.emplace_back(lean, 0.0);
+    if (trunk.size() > spine.size())
+      for (double hips : {10.0, 20.0, 30.0, 40.0, 50.0}) leans.emplace_back(30.0, hips);
+    for (const auto& [lean, hips] : leans) {
+      const std::vector<DofId>& moved = hips > 0.0 || detail::hinge_bent(body, state.q) ? trunk : spine;
       std::vector<double> to;
-      for (DofId d : spine) to.push_back(std::min(state.q[d] + lean * detail::kDeg, body.dof_max(d)));
-      JointPath path = plan_carry(ctx, hand, down, spine, to);
+      for (std::size_t k = 0; k < moved.size(); ++k)
+        to.push_back(std::min(state.q[moved[k]] + (k < spine.size() ? lean : hips) * detail::kDeg, body.dof_max(moved[k])));
+      JointPath path = plan_carry(ctx, hand, down, moved, to);
       if (path.empty()) continue;
       std::vector<DofId> dofs = hand.arm->dofs;
-      dofs.insert(dofs.end(), spine.begin(), spine.end());
+      dofs.insert(dofs.end(), moved.begin(), moved.end());
       lower_ = run(ctx, std::make_unique<JointPathProgram>("lower " + held.name, std::move(dofs), std::move(path), p_.duration));
       return;
     }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "prehend/behaviors/grasp_frames.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/engine/error.h"
 #include "prehend/engine/kinematics.h"
 #include "prehend/plans/plan.h"
@@ -387,6 +388,22 @@ TEST(Plans, ATallPersonBendsFromTheHipsForALowTableAndNotForAGlassInReach) {
   const RunResult g = run_plan(glass);
   ASSERT_TRUE(g.success) << g.failure;
   EXPECT_EQ(hinge_and_foot_travel(g).first, 0.0);
+}
+
+TEST(Plans, ATallPersonSetsTheGlassDownOnALowTableAndStandsUpAgain) {
+  // The place bends from the hips again where the spine alone does not get
+  // the glass down; the retract brings the trunk and hips back upright.
+  const Plan plan = parse_plan("<plan version=\"1\" scene=\"../scenes/body_205_table70.xml\" time_limit=\"20s\">"
+                               "<take object=\"glass\" height=\"5cm\"/><move offset=\"0 0 -10cm\"/><place/><retract/></plan>",
+                               "t.xml", std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+  const auto [hinged, feet_moved] = hinge_and_foot_travel(r);
+  EXPECT_GT(hinged, 10.0);
+  EXPECT_LT(feet_moved, 1e-9);
+  const Eigen::VectorXd& end = r.recording.frames.back().q;
+  for (DofId d : trunk_flexion_dofs(r.body)) EXPECT_NEAR(end[d], 0.0, 1e-9) << r.body.dof_name(d);
 }
 
 TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
