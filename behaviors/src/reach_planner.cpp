@@ -103,33 +103,44 @@ class ClearanceCheck {
     last_q_.resize(0);  // the scratch body is posed anew here
     scratch_.q = q;
     for (std::size_t k = 0; k < fingers_.size(); ++k) scratch_.q[fingers_[k]] = preshape[k];
-    int reached_fingers = 0, other_fingers = 0;
-    bool thumb = false;
     forward_kinematics(*ctx_.actor.body, scratch_);
-    for (int f : type.active_fingers) {
-      if (f != 1) ++other_fingers;
-      const bool reached = finger_reaches(f, preshape, closed);
-      if (reached && f == 1) thumb = true;
-      else if (reached) ++reached_fingers;
-    }
     const bool thumb_active = std::find(type.active_fingers.begin(), type.active_fingers.end(), 1) != type.active_fingers.end();
-    // A pinch: the thumb and every active finger (relaxed: one of them).
-    if (type.reference == GraspReference::Pinch && thumb_active)
-      return thumb && reached_fingers >= (relaxed_ ? std::min(1, other_fingers) : other_fingers);
+    const bool pinch = type.reference == GraspReference::Pinch && thumb_active;
     bool palm = false;
-    if (type.palm) {
+    if (type.palm && !pinch) {
       const SensorId palm_id = detail::palm_sensor(hand_);
       ctx_.world.query(std::span<const SensorId>(&palm_id, 1), scratch_, contacts_);
       for (const SensorContact& c : contacts_) palm = palm || c.object == target_;
     }
-    // Without the thumb (a hook, a press, a push) the active fingers and, if
-    // the type has it, the palm.
-    if (!thumb_active) return reached_fingers == other_fingers && (!type.palm || palm || other_fingers > 0);
-    // Relaxed (when no pose closes every finger on the part): a wrap round a
-    // handle lying on the bench, whose fingertips stop on the bench beside
-    // it, holds with the thumb or palm opposing two or more fingers.
-    if (relaxed_) return (thumb || palm) && reached_fingers >= std::min(2, other_fingers);
-    return (thumb || palm) && reached_fingers == other_fingers;
+    const int other_fingers = static_cast<int>(type.active_fingers.size()) - (thumb_active ? 1 : 0);
+    // How many of the other fingers must reach, and whether the thumb must:
+    // a pinch, the thumb and every active finger (relaxed: one of them);
+    // without the thumb (a hook, a press, a push), every active finger and,
+    // if the type has it, the palm; a wrap, every finger opposed by the
+    // thumb or the palm (relaxed, when no pose closes every finger on the
+    // part: a wrap round a handle lying on the bench, whose fingertips stop
+    // on the bench beside it, holds with the thumb or palm opposing two or
+    // more fingers).
+    const int needed = pinch       ? (relaxed_ ? std::min(1, other_fingers) : other_fingers)
+                       : !thumb_active ? other_fingers
+                       : relaxed_      ? std::min(2, other_fingers)
+                                       : other_fingers;
+    const bool thumb_needed = pinch || (thumb_active && !palm);
+    if (!thumb_active && type.palm && !palm && other_fingers == 0) return false;
+    // Each finger closed alone; done as soon as the answer is known (most
+    // candidates fail on their first fingers).
+    int reached_fingers = 0, missed_fingers = 0;
+    for (int f : type.active_fingers) {
+      const bool reached = finger_reaches(f, preshape, closed);
+      if (f == 1) {
+        if (!reached && thumb_needed) return false;
+      } else if (reached) {
+        ++reached_fingers;
+      } else if (other_fingers - ++missed_fingers < needed) {
+        return false;
+      }
+    }
+    return reached_fingers >= needed;
   }
 
   /// Accept wraps that close on fewer than all their fingers (see closes_on_target).
