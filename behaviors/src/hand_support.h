@@ -57,8 +57,8 @@ inline bool hinge_bent(const Body& body, const Eigen::VectorXd& q) {
 /// the first 80 (half at each joint, each within its range: vt6 stops at
 /// 35), the hip hinge the rest, as people bend over a low table with the
 /// spine first and then from the hips. Values added to the state's.
+inline constexpr double kSpineLean = 80.0;  // deg: the most a lean asks of the spine (vl1 and vt6 each half)
 inline std::vector<double> lean_shares(const std::vector<DofId>& trunk, double lean) {
-  constexpr double kSpineLean = 80.0;
   std::vector<double> shares(trunk.size(), 0.0);
   shares[0] = shares[1] = 0.5 * std::min(lean, kSpineLean) * kDeg;
   if (trunk.size() > 2) shares[2] = std::max(0.0, lean - kSpineLean) * kDeg;

@@ -573,7 +573,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   static constexpr double kAllLeans[] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 95.0, 110.0, 125.0, 140.0};
   std::vector<double> kLeans;
   for (double lean : kAllLeans)
-    if (lean <= 80.0 || spine.size() > 2) kLeans.push_back(lean);  // a body without the hinge stops at 80
+    if (lean <= detail::kSpineLean || spine.size() > 2) kLeans.push_back(lean);  // a body without the hinge stops at 80
   if (only_lean) kLeans = {*only_lean};
   const int kLeanCount = static_cast<int>(kLeans.size());
   std::vector<BodyState> leaned_states;
@@ -600,7 +600,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The leans a search draws from: the spine's first, the hip hinge's only
   // where none of those gets the hand there (a person bends from the hips
   // for a low table, not for a glass within reach).
-  const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= 80.0; }));
+  const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= detail::kSpineLean; }));
   int first_lean = 0, end_lean = kSpineLeans;
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
@@ -630,7 +630,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   auto try_way = [&](const WayTarget& d, bool use_planner) {
     const ArmIk ik(body, *hand.arm, d.c.wrist_from_tool);
     const HandPostures& postures = variants[d.variant].postures;
-    const bool hinged = kLeans[d.lean] > 80.0 || bent;
+    const bool hinged = kLeans[d.lean] > detail::kSpineLean || bent;
     const std::vector<DofId>& path_spine = hinged ? spine_hinged : spine_moved;
     const HandLevers& levers = hinged ? hinged_levers : hand_levers;
     WayQuery way_query{check, body, now, leaned_states[d.lean], ik, path_spine, finger_dofs, current, postures.wide,
