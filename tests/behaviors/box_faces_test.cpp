@@ -48,6 +48,19 @@ Eigen::Isometry3d placed(const Eigen::Vector3d& at, const Eigen::Matrix3d& r = E
   return t;
 }
 
+// An object that is one primitive, its only part "whole", placed at `pose`.
+SceneObject one_part_object(const std::string& name, const Primitive& shape, const Eigen::Isometry3d& pose) {
+  SceneObject object;
+  object.name = name;
+  object.shape = shape;
+  object.world_from_object = pose;
+  GraspPart part;
+  part.name = "whole";
+  part.primitive = shape;
+  object.parts.push_back(part);
+  return object;
+}
+
 Eigen::Vector3d face_normal(int face) {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   n[face / 2] = face % 2 == 0 ? 1.0 : -1.0;
@@ -230,14 +243,10 @@ TEST(BoxFaces, PinchCandidatesOfABoxFollowItsFrames) {
   const Eigen::Vector3d skullbase = state.world_from_joint[body.joint("skullbase")].translation();
   EXPECT_LT((eye - skullbase - Eigen::Vector3d(0, 0.07, 0.09)).norm(), 1e-12);
 
-  SceneObject object;
-  object.name = "block";
-  object.shape = Primitive::box(Eigen::Vector3d(0.04, 0.03, 0.05));
-  object.world_from_object = placed(Eigen::Vector3d(-0.2, 0.92, 0.35), Eigen::AngleAxisd(30 * kDeg, kUp).toRotationMatrix());
-  GraspPart part;
-  part.name = "whole";
-  part.primitive = std::get<Primitive>(object.shape);
-  object.parts.push_back(part);
+  const SceneObject object = one_part_object("block", Primitive::box(Eigen::Vector3d(0.04, 0.03, 0.05)),
+                                             placed(Eigen::Vector3d(-0.2, 0.92, 0.35),
+                                                    Eigen::AngleAxisd(30 * kDeg, kUp).toRotationMatrix()));
+  const GraspPart& part = object.parts.front();
   const GraspType& pinch = find_grasp_type("pinch");
   const std::vector<GraspTarget> targets = grasp_candidates(body, state, 'r', object, part, pinch);
   ASSERT_FALSE(targets.empty());
@@ -308,14 +317,9 @@ TEST(DiskCandidates, PutTheDigitsRoundTheRimNotThePalmOverTheCentre) {
   const Body body = make_body();
   BodyState state(body);
   forward_kinematics(body, state);
-  SceneObject lid;
-  lid.name = "jar_lid";
-  lid.shape = Primitive::cylinder(0.038, 0.012);
-  lid.world_from_object = placed(Eigen::Vector3d(-0.06, 0.756, 0.52));
-  GraspPart part;
-  part.name = "whole";
-  part.primitive = std::get<Primitive>(lid.shape);
-  lid.parts.push_back(part);
+  const SceneObject lid = one_part_object("jar_lid", Primitive::cylinder(0.038, 0.012),
+                                          placed(Eigen::Vector3d(-0.06, 0.756, 0.52)));
+  const GraspPart& part = lid.parts.front();
   const GraspType& disk = find_grasp_type("precision-disk");
   const std::vector<GraspTarget> targets = grasp_candidates(body, state, 'r', lid, part, disk);
   ASSERT_FALSE(targets.empty());

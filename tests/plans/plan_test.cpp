@@ -390,15 +390,23 @@ TEST(Plans, ATallPersonBendsFromTheHipsForALowTableAndNotForAGlassInReach) {
   EXPECT_EQ(hinge_and_foot_travel(g).first, 0.0);
 }
 
+// A plan of `body` on one of the scenario suite's scenes, run: it must
+// succeed, never deeper than the tolerance.
+std::pair<Plan, RunResult> run_on_scenario_scene(const std::string& scene, const std::string& body) {
+  Plan plan = parse_plan("<plan version=\"1\" scene=\"../scenes/" + scene + "\" time_limit=\"20s\">" + body + "</plan>",
+                         "t.xml", std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans");
+  RunResult r = run_plan(plan);
+  EXPECT_TRUE(r.success) << r.failure;
+  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+  return {std::move(plan), std::move(r)};
+}
+
 TEST(Plans, ATallPersonSetsTheGlassDownOnALowTableAndStandsUpAgain) {
   // The place bends from the hips again where the spine alone does not get
   // the glass down; the retract brings the trunk and hips back upright.
-  const Plan plan = parse_plan("<plan version=\"1\" scene=\"../scenes/body_205_table70.xml\" time_limit=\"20s\">"
-                               "<take object=\"glass\" height=\"5cm\"/><move offset=\"0 0 -10cm\"/><place/><retract/></plan>",
-                               "t.xml", std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans");
-  const RunResult r = run_plan(plan);
-  ASSERT_TRUE(r.success) << r.failure;
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+  const auto [plan, r] = run_on_scenario_scene(
+      "body_205_table70.xml", "<take object=\"glass\" height=\"5cm\"/><move offset=\"0 0 -10cm\"/><place/><retract/>");
+  ASSERT_TRUE(r.success);
   const auto [hinged, feet_moved] = hinge_and_foot_travel(r);
   EXPECT_GT(hinged, 10.0);
   EXPECT_LT(feet_moved, 1e-9);
@@ -409,12 +417,8 @@ TEST(Plans, ATallPersonSetsTheGlassDownOnALowTableAndStandsUpAgain) {
 TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
   // The handle sticks out 10 cm over the front edge and sags below the
   // bench's top there: the head and the handle over the bench land on it.
-  const Plan plan = parse_plan("<plan version=\"1\" scene=\"../scenes/seq_workshop.xml\" time_limit=\"15s\">"
-                               "<take object=\"hammer\" part=\"handle\"/><place/></plan>",
-                               "t.xml", std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans");
-  const RunResult r = run_plan(plan);
-  ASSERT_TRUE(r.success) << r.failure;
-  EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
+  const auto [plan, r] = run_on_scenario_scene("seq_workshop.xml", "<take object=\"hammer\" part=\"handle\"/><place/>");
+  ASSERT_TRUE(r.success);
   const ObjectId hammer = 1, bench = 0;
   ASSERT_EQ(plan.scene.objects[hammer].name, "hammer");
   ASSERT_EQ(plan.scene.objects[bench].name, "table");
