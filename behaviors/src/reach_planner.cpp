@@ -559,9 +559,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   const std::vector<DofId> spine = trunk_flexion_dofs(body, true);
   const bool bent = detail::hinge_bent(body, now.q);
   const std::vector<DofId> spine_moved = trunk_flexion_dofs(body, bent);
-  const std::vector<DofId>& spine_hinged = spine;
   const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine_moved, true);
-  const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine_hinged, true);
+  const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine, true);
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
@@ -631,7 +630,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     const ArmIk ik(body, *hand.arm, d.c.wrist_from_tool);
     const HandPostures& postures = variants[d.variant].postures;
     const bool hinged = kLeans[d.lean] > detail::kSpineLean || bent;
-    const std::vector<DofId>& path_spine = hinged ? spine_hinged : spine_moved;
+    const std::vector<DofId>& path_spine = hinged ? spine : spine_moved;
     const HandLevers& levers = hinged ? hinged_levers : hand_levers;
     WayQuery way_query{check, body, now, leaned_states[d.lean], ik, path_spine, finger_dofs, current, postures.wide,
                        postures.preshape, d.q_pre, d.pre, d.c.world_from_tool, levers.levers, levers.groups,
