@@ -202,12 +202,12 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
   return JointPath(std::move(waypoints), std::vector<double>(static_cast<std::size_t>(samples), 1.0));
 }
 
-// The lowest point of `object` at `pose` over the footprint (x, z) of the
-// box `under`: a mesh's vertices over it, else its tight bounds (a
-// primitive over its edge counts whole); none when no vertex is over it.
+// The lowest point of `object` at `pose` (its placed_bounds: `bounds`) over
+// the footprint (x, z) of the box `under`: a mesh's vertices over it, else
+// its tight bounds (a primitive over its edge counts whole); none when no
+// vertex is over it.
 std::optional<double> lowest_over(const SceneObject& object, const Eigen::Isometry3d& pose,
-                                  const Eigen::AlignedBox3d& under) {
-  const Eigen::AlignedBox3d bounds = placed_bounds(object.shape, pose);
+                                  const Eigen::AlignedBox3d& bounds, const Eigen::AlignedBox3d& under) {
   if (bounds.max().x() <= under.min().x() || under.max().x() <= bounds.min().x() || bounds.max().z() <= under.min().z() ||
       under.max().z() <= bounds.min().z())
     return std::nullopt;
@@ -232,10 +232,12 @@ struct Landing {
 };
 Landing landing_below(const BehaviorContext& ctx, ObjectId held, const Eigen::Isometry3d& pose, double above = 1e-3) {
   Landing best;
+  const SceneObject& object = ctx.scene.objects[held];
+  const Eigen::AlignedBox3d bounds = placed_bounds(object.shape, pose);
   for (const SceneObject& o : ctx.scene.objects) {
-    if (!o.support || &o == &ctx.scene.objects[held]) continue;
+    if (!o.support || &o == &object) continue;
     const Eigen::AlignedBox3d support = placed_bounds(o.shape, o.world_from_object);
-    const std::optional<double> lowest = lowest_over(ctx.scene.objects[held], pose, support);
+    const std::optional<double> lowest = lowest_over(object, pose, bounds, support);
     if (!lowest) continue;
     const double gap = *lowest - support.max().y();
     if (gap >= -above && (best.top <= -1e9 || gap < best.gap)) best = {support.max().y(), gap};
@@ -266,8 +268,7 @@ void CarryBehavior::on_start(BehaviorContext& ctx) {
   // the arm can follow that (not when it is at full stretch over a table),
   // and not when both hands carry the object: each arm's path is planned
   // for the trunk it has, and one hand's straightening would move the other.
-  const std::vector<DofId> spine =
-      trunk_flexion_dofs(*ctx.actor.body, detail::hinge_bent(*ctx.actor.body, ctx.actor.state->q));
+  const std::vector<DofId> spine = detail::trunk_dofs_moved_from(*ctx.actor.body, ctx.actor.state->q);
   std::vector<double> goal;
   for (DofId d : spine) goal.push_back(ctx.actor.state->q[d]);
   const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
@@ -349,12 +350,13 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
     // The spine's leans, then (a tall person over a low table) the hips'
     // too, 10-50 deg more, as the reach does where the spine is not enough.
     const std::vector<DofId> trunk = trunk_flexion_dofs(body, true);
+    const bool bent = detail::trunk_dofs_moved_from(body, state.q).size() > spine.size();
     std::vector<std::pair<double, double>> leans;  // (per spine joint, at the hips), deg
     for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) leans.emplace_back(lean, 0.0);
     if (trunk.size() > spine.size())
       for (double hips : {10.0, 20.0, 30.0, 40.0, 50.0}) leans.emplace_back(30.0, hips);
     for (const auto& [lean, hips] : leans) {
-      const std::vector<DofId>& moved = hips > 0.0 || detail::hinge_bent(body, state.q) ? trunk : spine;
+      const std::vector<DofId>& moved = hips > 0.0 || bent ? trunk : spine;
       std::vector<double> to;
       for (std::size_t k = 0; k < moved.size(); ++k)
         to.push_back(std::min(state.q[moved[k]] + (k < spine.size() ? lean : hips) * detail::kDeg, body.dof_max(moved[k])));
@@ -446,7 +448,7 @@ JointPath RetractBehavior::plan_back(BehaviorContext& ctx, const std::vector<Dof
   const Hand& hand = ctx.actor.hand(p_.side);
   const Body& body = *ctx.actor.body;
   const BodyState& now = *ctx.actor.state;
-  const std::vector<DofId> spine = trunk_flexion_dofs(body, detail::hinge_bent(body, now.q));
+  const std::vector<DofId> spine = detail::trunk_dofs_moved_from(body, now.q);
   const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
   HandPathCheck valid(ctx, hand, dofs);
   const detail::HandLevers levers = detail::hand_sensor_levers(body, now, hand, spine, with_fingers);
@@ -502,7 +504,7 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   const Body& body = *ctx.actor.body;
   const BodyState& state = *ctx.actor.state;
   std::vector<DofId> dofs = hand.arm->dofs;
-  for (DofId d : trunk_flexion_dofs(body, detail::hinge_bent(body, state.q))) dofs.push_back(d);
+  for (DofId d : detail::trunk_dofs_moved_from(body, state.q)) dofs.push_back(d);
   if (!hand.held)
     for (DofId d : detail::finger_dofs(hand)) dofs.push_back(d);
   const Eigen::Vector3d back = state.world_from_body.linear() * Eigen::Vector3d(0, 0, -1);

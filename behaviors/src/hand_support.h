@@ -44,13 +44,13 @@ inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
   return sensor >= hand.first_sensor && sensor <= palm_sensor(hand);
 }
 
-/// Whether the hip hinge is bent in q. A path moves the hinge
-/// (trunk_flexion_dofs(body, true)) only when it bends it or starts bent: it
+/// The trunk's flexion DOFs a path from posture q moves: the spine's, and
+/// the hip hinge only when q has it bent (a path back moves it). The hinge
 /// moves the whole body above the hips, so a check of a path over it poses
-/// all of it.
-inline bool hinge_bent(const Body& body, const Eigen::VectorXd& q) {
+/// all of it: paths leave it out unless they move it.
+inline std::vector<DofId> trunk_dofs_moved_from(const Body& body, const Eigen::VectorXd& q) {
   const std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion");
-  return hinge && q[*hinge] != 0.0;
+  return trunk_flexion_dofs(body, hinge && q[*hinge] != 0.0);
 }
 
 /// A forward lean of `lean` degrees on trunk_flexion_dofs: the spine takes

@@ -557,8 +557,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // The trunk's DOFs a lean moves (lean_shares), and those a path moves:
   // the hinge only for the hip hinge's leans, or back from one.
   const std::vector<DofId> spine = trunk_flexion_dofs(body, true);
-  const bool bent = detail::hinge_bent(body, now.q);
-  const std::vector<DofId> spine_moved = trunk_flexion_dofs(body, bent);
+  const std::vector<DofId> spine_moved = detail::trunk_dofs_moved_from(body, now.q);
+  const bool bent = spine_moved.size() == spine.size() && spine.size() > 2;
   const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine_moved, true);
   const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine, true);
   double best_residual = 1e9;
