@@ -12,8 +12,12 @@
 
 int main(int argc, char** argv) {
   // llvmpipe frees and re-maps its large buffers every frame unless glibc
-  // keeps them: 3-4x faster rendering (toolchain notes).
+  // keeps them: 3-4x faster rendering (toolchain notes). assimp 5.2.5's glTF
+  // writer reallocates its whole buffer for every accessor (glTF2Asset.inl,
+  // Buffer::Grow); served from the heap rather than fresh mappings, the
+  // copies do not fault in new pages each time: a run's glb in 0.6 s, not 1.1.
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest (mallopt(3))
   CLI::App app{"Prehend: virtual humans that reach for and grasp objects, driven by XML plans.", "prehend"};
   app.set_version_flag("--version", std::string("prehend ") + PREHEND_VERSION);
   app.require_subcommand(1);

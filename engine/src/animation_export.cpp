@@ -155,8 +155,29 @@ std::vector<aiVectorKey> reduce(const std::vector<aiVectorKey>& keys) {
   });
 }
 
+// What the two formats need of the animation. assimp 5.2.5's glTF writer
+// grows its one buffer by exactly what each accessor adds, copying all of it
+// every time (glTF2Asset.inl, Buffer::Grow), so each channel and key list it
+// writes costs the whole file so far: glTF gets no channel for a node that
+// holds still and no keys for what the node's own transform already says
+// (glTF 2.0 §3.8: a node without a channel keeps its TRS). The FBX writer
+// gets a key for every channel of every animated node, as written.
+struct KeyOptions {
+  bool seconds_as_ticks;  // FBX's writer ignores ticks per second
+  bool still_channels;    // a channel (and translation and scale keys) even where nothing moves
+};
+
+bool holds_still(const std::vector<aiQuatKey>& keys) {
+  const aiQuaternion& first = keys.front().mValue;
+  const Eigen::Quaterniond q0(first.w, first.x, first.y, first.z);
+  for (const aiQuatKey& k : keys)
+    if (Eigen::Quaterniond(k.mValue.w, k.mValue.x, k.mValue.y, k.mValue.z).angularDistance(q0) > kRotationTolerance)
+      return false;
+  return true;
+}
+
 // The whole scene for one export. Owns everything through aiScene's destructor.
-std::unique_ptr<aiScene> build_scene(const AnimationExport& w, bool seconds_as_ticks) {
+std::unique_ptr<aiScene> build_scene(const AnimationExport& w, KeyOptions options) {
   const Body& body = w.body;
   const Recording& rec = w.recording;
   if (rec.frames.empty()) throw std::runtime_error("export: the recording has no frames");
@@ -255,7 +276,7 @@ std::unique_ptr<aiScene> build_scene(const AnimationExport& w, bool seconds_as_t
   // One animation: every frame a key.
   auto* anim = new aiAnimation();
   anim->mName = w.name;
-  const double tick_rate = seconds_as_ticks ? 1.0 : 1.0 / rec.frame_time;
+  const double tick_rate = options.seconds_as_ticks ? 1.0 : 1.0 / rec.frame_time;
   anim->mTicksPerSecond = tick_rate;
   anim->mDuration = rec.frames.back().time * tick_rate;
   const std::size_t n = rec.frames.size();
@@ -297,20 +318,23 @@ std::unique_ptr<aiScene> build_scene(const AnimationExport& w, bool seconds_as_t
   }
   std::vector<aiNodeAnim*> channels;
   for (Track& track : tracks) {
+    if (!options.still_channels && !track.moves && holds_still(track.rotation)) continue;
     auto* c = new aiNodeAnim();
     c->mNodeName = track.node->mName;
     track.rotation = reduce(track.rotation);
     track.position = reduce(track.position);
     c->mNumRotationKeys = static_cast<unsigned>(track.rotation.size());
     c->mRotationKeys = copy_array(track.rotation);
-    if (!track.moves) {  // a fixed offset: one key
+    if (!track.moves && options.still_channels) {  // a fixed offset: one key
       const aiVector3D p(track.node->mTransformation.a4, track.node->mTransformation.b4, track.node->mTransformation.c4);
       track.position.push_back(aiVectorKey(0.0, p));
     }
     c->mNumPositionKeys = static_cast<unsigned>(track.position.size());
     c->mPositionKeys = copy_array(track.position);
-    c->mNumScalingKeys = 1;
-    c->mScalingKeys = new aiVectorKey[1]{aiVectorKey(0.0, aiVector3D(1, 1, 1))};
+    if (options.still_channels) {
+      c->mNumScalingKeys = 1;
+      c->mScalingKeys = new aiVectorKey[1]{aiVectorKey(0.0, aiVector3D(1, 1, 1))};
+    }
     channels.push_back(c);
   }
   anim->mNumChannels = static_cast<unsigned>(channels.size());
@@ -341,12 +365,12 @@ void export_scene(const std::string& path, const aiScene& scene, const char* for
 }  // namespace
 
 void write_glb(const std::string& path, const AnimationExport& what) {
-  const std::unique_ptr<aiScene> scene = build_scene(what, false);
+  const std::unique_ptr<aiScene> scene = build_scene(what, {.seconds_as_ticks = false, .still_channels = false});
   export_scene(path, *scene, "glb2");
 }
 
 void write_fbx(const std::string& path, const AnimationExport& what) {
-  const std::unique_ptr<aiScene> scene = build_scene(what, true);
+  const std::unique_ptr<aiScene> scene = build_scene(what, {.seconds_as_ticks = true, .still_channels = true});
   export_scene(path, *scene, "fbxa");
 }
 

@@ -124,6 +124,40 @@ TEST(GlbExport, AssimpReadsBackSkeletonSkinAndEveryFrame) {
   fs::remove(path);
 }
 
+// A joint that holds still has no channel in the glb (its node's own
+// rotation is the pose throughout), so the file does not grow with joints a
+// run never moves; the FBX still keys it.
+TEST(GlbExport, JointThatHoldsStillHasNoChannelButKeepsItsPose) {
+  Fixture fx;
+  const JointId elbow = fx.body.joint("l_elbow");
+  const DofId first = fx.body.first_dof(elbow);
+  for (RecordedFrame& f : fx.rec.frames)
+    for (int d = 0; d < fx.body.joint_dof_count(elbow); ++d) f.q[first + d] = fx.rec.frames.front().q[first + d];
+  const fs::path glb = fs::temp_directory_path() / "prehend_export_still.glb";
+  const fs::path fbx = fs::temp_directory_path() / "prehend_export_still.fbx";
+  write_glb(glb.string(), {fx.body, fx.skin, fx.rec, fx.scene, "test", JointNaming::HAnim});
+  write_fbx(fbx.string(), {fx.body, fx.skin, fx.rec, fx.scene, "test", JointNaming::HAnim});
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(glb.string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  const auto channels = channels_of(scene->mAnimations[0]);
+  EXPECT_FALSE(channels.count("l_elbow"));
+  EXPECT_TRUE(channels.count("r_elbow")) << "a moving joint keeps its channel";
+  const aiNode* node = scene->mRootNode->FindNode("l_elbow");
+  ASSERT_NE(node, nullptr);
+  aiVector3D scaling, position;
+  aiQuaternion rotation;
+  node->mTransformation.Decompose(scaling, rotation, position);
+  const Eigen::Quaterniond want(parent_from_joint(fx.body, elbow, fx.rec.frames.front().q.data() + first).linear());
+  EXPECT_LT(quat(rotation).angularDistance(want), 1e-5);
+  Assimp::Importer fbx_importer;
+  const aiScene* fbx_scene = fbx_importer.ReadFile(fbx.string(), 0);
+  ASSERT_NE(fbx_scene, nullptr) << fbx_importer.GetErrorString();
+  EXPECT_TRUE(channels_of(fbx_scene->mAnimations[0]).count("l_elbow"));
+  fs::remove(glb);
+  fs::remove(fbx);
+}
+
 TEST(GlbExport, RigNamingRenamesJointsAndBones) {
   const Fixture fx;
   const fs::path path = fs::temp_directory_path() / "prehend_export_rig.glb";
