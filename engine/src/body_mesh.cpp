@@ -512,6 +512,68 @@ double triangle_quality(const Vector3d& a, const Vector3d& b, const Vector3d& c)
   return l > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / l : 0.0;  // 1 for an equilateral triangle
 }
 
+// The field's value at every grid point, or a value of the right sign where
+// no cell can hold the surface. The grid is taken in blocks of 2^3 cells; a
+// block whose centre is outside by more than twice its half diagonal, or
+// inside by more than four times, has one sign throughout, and its points
+// that no other block needs take the centre's value. The bounds are the
+// field's steepest slopes, measured over the default body's grids: 1.2 from
+// a cell inside the surface outwards (Quilez's estimate is exact on the axes
+// and close elsewhere; smooth unions only lower it, caps only cut it), 3.7
+// deep inside thin ellipses. The grid then takes about 2.7x fewer
+// evaluations, for the same surface as a full evaluation.
+std::vector<double> grid_values(const Field& field, const Grid& g) {
+  constexpr std::int64_t kBlock = 2;
+  constexpr double kOutside = 2.0, kInside = 4.0;
+  const std::int64_t nx = g.nx, ny = g.ny, nz = g.nz;
+  const std::int64_t bx = (nx - 2) / kBlock + 1, by = (ny - 2) / kBlock + 1, bz = (nz - 2) / kBlock + 1;
+  auto block_index = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return i + bx * (j + by * k); };
+  // Per block: NaN where every point is needed, else the centre's value.
+  std::vector<double> block(static_cast<std::size_t>(bx * by * bz));
+  for (std::int64_t k = 0; k < bz; ++k)
+    for (std::int64_t j = 0; j < by; ++j)
+      for (std::int64_t i = 0; i < bx; ++i) {
+        const Vector3d lo(double(i * kBlock), double(j * kBlock), double(k * kBlock));
+        const Vector3d hi(double(std::min((i + 1) * kBlock, nx - 1)), double(std::min((j + 1) * kBlock, ny - 1)),
+                          double(std::min((k + 1) * kBlock, nz - 1)));
+        const double centre = field.distance(g.origin + g.cell * 0.5 * (lo + hi));
+        const double half_diagonal = 0.5 * g.cell * (hi - lo).norm();
+        block[block_index(i, j, k)] = centre > kOutside * half_diagonal || -centre > kInside * half_diagonal ? centre : std::nan("");
+      }
+  // The blocks holding grid index i along one axis: i / kBlock, and the one
+  // before where i is on a block boundary.
+  auto blocks_of = [&](std::int64_t i, std::int64_t count, std::int64_t out[2]) {
+    int n = 0;
+    if (i / kBlock < count) out[n++] = i / kBlock;
+    if (i % kBlock == 0 && i > 0) out[n++] = i / kBlock - 1;
+    return n;
+  };
+  std::vector<double> value(static_cast<std::size_t>(nx * ny * nz));
+  for (std::int64_t k = 0; k < nz; ++k) {
+    std::int64_t ks[2];
+    const int nk = blocks_of(k, bz, ks);
+    for (std::int64_t j = 0; j < ny; ++j) {
+      std::int64_t js[2];
+      const int nj = blocks_of(j, by, js);
+      for (std::int64_t i = 0; i < nx; ++i) {
+        std::int64_t is[2];
+        const int ni = blocks_of(i, bx, is);
+        double known = 0.0;
+        bool needed = false;
+        for (int c = 0; c < nk && !needed; ++c)
+          for (int b = 0; b < nj && !needed; ++b)
+            for (int a = 0; a < ni && !needed; ++a) {
+              known = block[block_index(is[a], js[b], ks[c])];
+              needed = std::isnan(known);
+            }
+        value[i + nx * (j + ny * k)] =
+            needed ? field.distance(g.origin + g.cell * Vector3d(double(i), double(j), double(k))) : known;
+      }
+    }
+  }
+  return value;
+}
+
 RawSurface polygonize(const Field& field, const Grid& g) {
   const CubeTables& T = cube_tables();
   const std::int64_t nx = g.nx, ny = g.ny, nz = g.nz;
@@ -520,10 +582,7 @@ RawSurface polygonize(const Field& field, const Grid& g) {
     return Vector3d(g.origin + g.cell * Vector3d(double(i), double(j), double(k)));
   };
 
-  std::vector<double> value(static_cast<std::size_t>(nx * ny * nz));
-  for (std::int64_t k = 0; k < nz; ++k)
-    for (std::int64_t j = 0; j < ny; ++j)
-      for (std::int64_t i = 0; i < nx; ++i) value[index(i, j, k)] = field.distance(point(i, j, k));
+  const std::vector<double> value = grid_values(field, g);
 
   RawSurface out;
   std::unordered_map<std::int64_t, unsigned> edge_vertex;

@@ -4,6 +4,8 @@
 //   llvmpipe), with 4x MSAA or none, with or without writing the PNG.
 //   BM_Export: a 60 s, 120 Hz animation (the 3 s run's frames repeated) to
 //   each format.
+//   BM_BodyMesh: the skinned body of the take-the-glass human (every run
+//   that writes a glb or renders makes it once).
 // Frames per second and seconds per export are the figures recorded in
 // docs/performance.md.
 
@@ -90,6 +92,15 @@ void BM_Export(benchmark::State& st) {
   fs::remove(file);
 }
 BENCHMARK(BM_Export)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_BodyMesh(benchmark::State& st) {
+  const Body& body = glass().result.body;
+  for (auto _ : st) {
+    const SkinnedMesh mesh = make_body_mesh(body);
+    benchmark::DoNotOptimize(mesh.positions.data());
+  }
+}
+BENCHMARK(BM_BodyMesh)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
