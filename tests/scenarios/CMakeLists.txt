@@ -7,10 +7,14 @@
 # prehend process; the tests ask for one processor each.
 #
 # scenarios.csv: plan,category,feasible,expect,known. The plan path is
-# relative to this folder; expect (a Python regular expression, no commas) is
+# relative to this folder; expect (a POSIX extended regular expression, no commas) is
 # empty for feasible rows; known is "gap" for a scenario Prehend does not do
 # yet (docs/scenarios.md says why): its test is expected to fail (WILL_FAIL),
 # so that the day it passes, the test fails until the row is updated.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(scenario_check scenario_check.cpp)
+target_link_libraries(scenario_check PRIVATE nlohmann_json::nlohmann_json)
+
 set(PREHEND_SCENARIO_CSV ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.csv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PREHEND_SCENARIO_CSV})
 file(STRINGS ${PREHEND_SCENARIO_CSV} prehend_scenario_rows)
@@ -42,7 +46,8 @@ foreach(row IN LISTS prehend_scenario_rows)
   add_test(NAME scenario.${base}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.sh $<TARGET_FILE:prehend>
                    ${CMAKE_CURRENT_SOURCE_DIR}/${plan} ${CMAKE_CURRENT_BINARY_DIR}/out/${base} ${feasible} ${expect_args})
-  set_tests_properties(scenario.${base} PROPERTIES LABELS "scenario;${category}" TIMEOUT 300 PROCESSORS 1)
+  set_tests_properties(scenario.${base} PROPERTIES LABELS "scenario;${category}" TIMEOUT 300 PROCESSORS 1
+                       ENVIRONMENT SCENARIO_CHECK=$<TARGET_FILE:scenario_check>)
   if(known STREQUAL "gap")
     set_tests_properties(scenario.${base} PROPERTIES WILL_FAIL TRUE LABELS "scenario;${category};known-gap")
   endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs every scenario of scenarios.csv, one after the other (one prehend
-# process at a time), and prints each run's line, then a markdown table per
+# Runs every scenario of scenarios.csv, two at a time (SCENARIO_JOBS), and
+# prints each run's line, then a markdown table per
 # category: feasible scenarios that succeeded within the tolerance, infeasible
 # ones that failed with the expected reason, and the largest penetration of
 # any run in the category; then the failing scenarios and the wall time.
@@ -19,16 +19,27 @@ fi
 records=$out/records.tsv
 : >"$records"
 begin=$(date +%s.%N)
-tail -n +2 "$here/scenarios.csv" | while IFS= read -r row; do
-  case $row in ''|'#'*) continue ;; esac
-  plan=${row%%,*}; rest=${row#*,}
-  category=${rest%%,*}; rest=${rest#*,}
-  feasible=${rest%%,*}; rest=${rest#*,}
-  expect=${rest%%,*}
-  base=$(basename "$plan" .xml)
-  printf '%s\t%s\t' "$category" "$feasible" >>"$records"
-  SCENARIO_RECORD=$records bash "$here/run_scenario.sh" "$program" "$here/$plan" "$out/$base" "$feasible" "$expect" </dev/null
-done
+# Two runs at a time (SCENARIO_JOBS), each recording into its own file;
+# records.tsv lists them in the manifest's order.
+mkdir -p "$out/records.d"
+run_one() {  # CATEGORY FEASIBLE PLAN EXPECT BASE
+  printf '%s\t%s\t' "$1" "$2" >"$out/records.d/$5.tsv"
+  SCENARIO_RECORD=$out/records.d/$5.tsv bash "$here/run_scenario.sh" "$program" "$here/$3" "$out/$5" "$2" "$4" </dev/null
+}
+export -f run_one
+export here program out
+rows() {
+  tail -n +2 "$here/scenarios.csv" | while IFS= read -r row; do
+    case $row in ''|'#'*) continue ;; esac
+    plan=${row%%,*}; rest=${row#*,}
+    category=${rest%%,*}; rest=${rest#*,}
+    feasible=${rest%%,*}; rest=${rest#*,}
+    expect=${rest%%,*}
+    printf '%s\0%s\0%s\0%s\0%s\0' "$category" "$feasible" "$plan" "$expect" "$(basename "$plan" .xml)"
+  done
+}
+rows | xargs -0 -n 5 -P "${SCENARIO_JOBS:-2}" bash -c 'run_one "$@"' _
+rows | xargs -0 -n 5 sh -c 'cat "$0/records.d/$5.tsv" 2>/dev/null' "$out" >"$records"
 end=$(date +%s.%N)
 
 python3 - "$records" "$begin" "$end" <<'PY'
