@@ -41,9 +41,20 @@ int SegmentCheck::steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) cons
 
 bool SegmentCheck::clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks) const {
   const int n = steps(a, b);
-  for (int k = 0; k <= n; ++k) {
+  const double per_step = travel(a, b) / n;  // how far a checked point moves in one step, at most
+  for (int k = 0; k <= n;) {
     if (checks) ++*checks;
-    if (!valid(a + (double(k) / n) * (b - a))) return false;
+    const Eigen::VectorXd x = a + (double(k) / n) * (b - a);
+    if (!clearance) {
+      if (!valid(x)) return false;
+      ++k;
+      continue;
+    }
+    const double free = clearance(x);
+    if (free < 0.0) return false;
+    // No point can meet anything before it has moved `free`.
+    const double skip = per_step > 0.0 ? std::floor(free / per_step) : double(n);
+    k = k == n ? n + 1 : static_cast<int>(std::min<double>(n, k + std::max(1.0, skip)));
   }
   return true;
 }

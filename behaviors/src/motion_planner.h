@@ -52,11 +52,15 @@ struct JointSpacePath {
 /// that no checked point moves more than `max_step` between two of them
 /// (|Δq|·levers bounds that move), so that a sensor clear at both ends of
 /// a step cannot be deeper than half of it in between.
+/// With `clearance` (for each posture -1 where it is not valid, else how far
+/// every checked point may move and stay valid) a check that finds the hand
+/// far from everything skips the postures in that reach, which are valid too.
 struct SegmentCheck {
   std::function<bool(const Eigen::VectorXd&)> valid;
   Eigen::VectorXd levers;
   std::vector<int> groups;  ///< as JointSpaceQuery::groups
   double max_step;
+  std::function<double(const Eigen::VectorXd&)> clearance = {};
   /// A bound on how far any checked point moves from a to b (m).
   double travel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// Steps of the segment a → b.

@@ -52,6 +52,21 @@ class ClearanceCheck {
   /// or something else.
   Blocker blocker(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting = true) {
     pose(q, finger_values);
+    return blocker_as_posed(resting);
+  }
+  /// How far the hand's sensors may move from this posture and stay clear
+  /// (m, from CollisionWorld::clearance; 0 when it is clear but near
+  /// something), or -1 when it is not clear (SegmentCheck::clearance).
+  double free_distance(const Eigen::VectorXd& q, const std::vector<double>& finger_values, bool resting) {
+    pose(q, finger_values);
+    if (const double free = ctx_.world.clearance(sensors_, scratch_); free > 0.0) return free;
+    return blocker_as_posed(resting) == Blocker::None ? 0.0 : -1.0;
+  }
+  /// How far the hand was in a support at the last blocker() (m).
+  double support_depth() const { return support_depth_; }
+
+ private:
+  Blocker blocker_as_posed(bool resting) {
     ctx_.world.query(sensors_, scratch_, contacts_);
     bool target = false;
     support_depth_ = 0.0;
@@ -69,8 +84,8 @@ class ClearanceCheck {
     if (target) return Blocker::Target;
     return support_depth_ > 0.0 ? Blocker::Support : Blocker::None;
   }
-  /// How deep the hand was in a support at the last blocker() (m).
-  double support_depth() const { return support_depth_; }
+
+ public:
 
   /// Poses the scratch body: the arm's subtree alone when nothing outside
   /// it changed since the last call (most checks of a path), else all.
@@ -323,7 +338,8 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // On the way nothing is touched; at the end of the approach the hand may
   // rest on the support.
   auto clear_on_way = [&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, false); };
-  const SegmentCheck on_way{clear_on_way, w.levers, w.groups, w.max_step};
+  const SegmentCheck on_way{clear_on_way, w.levers, w.groups, w.max_step,
+                            [&](const Eigen::VectorXd& x) { return w.check.free_distance(posed(x), finger_values, false); }};
 
   // The approach from a pre-grasp posture: IK along the straight line,
   // tracked from it, the fingers going from wide to the pre-shape; empty
@@ -333,7 +349,8 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // coming in along the counter to a mug's handle slides its little finger
   // on it, as a person's does.
   const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
-                             w.levers, w.groups, w.max_step};
+                             w.levers, w.groups, w.max_step,
+                             [&](const Eigen::VectorXd& x) { return w.check.free_distance(posed(x), finger_values, true); }};
   auto approach_from = [&](const Eigen::VectorXd& q_pre) {
     std::vector<Eigen::VectorXd> approach{full(q_pre, w.wide)};
     IkOptions track;

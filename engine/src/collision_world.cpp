@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -603,6 +604,25 @@ void CollisionWorld::query(std::span<const SensorId> ids, const BodyState& state
   }
   std::sort(out.begin(), out.end(),
             [](const auto& x, const auto& y) { return std::tie(x.sensor, x.object) < std::tie(y.sensor, y.object); });
+}
+
+double CollisionWorld::clearance(std::span<const SensorId> ids, const BodyState& state, ObjectId ignore) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (SensorId id : ids) {
+    const SensorDef& d = sensors_.at(id).def;
+    const btVector3 centre = bt(Eigen::Vector3d(state.world_from_joint[d.joint] * d.joint_point));
+    for (std::size_t o = 0; o < impl_->objects.size(); ++o) {
+      if (static_cast<ObjectId>(o) == ignore) continue;
+      const Impl::Body& b = *impl_->objects[o];
+      btVector3 outside = centre;
+      outside.setMax(b.lo);
+      outside.setMin(b.hi);
+      const double gap = double((centre - outside).length()) - d.radius;
+      if (gap <= 0.0) return 0.0;
+      nearest = std::min(nearest, gap);
+    }
+  }
+  return nearest;
 }
 
 void CollisionWorld::query_held(ObjectId held, const BodyState& state, std::vector<ObjectContact>& out) const {

@@ -117,6 +117,11 @@ class CollisionWorld {
   /// moves with the hand) are left out, and not computed.
   void query(std::span<const SensorId> sensors, const BodyState& state, std::vector<SensorContact>& out,
              ObjectId ignore = -1) const;
+  /// How far at least each of the given sensors, posed as in `state`, is
+  /// from every object but `ignore` (m): from the objects' bounding boxes,
+  /// so 0 where a sensor reaches into one. The sensors may move that far
+  /// without any of them touching anything (a path's checks skip ahead by it).
+  double clearance(std::span<const SensorId> sensors, const BodyState& state, ObjectId ignore = -1) const;
   /// What the held object `held` would report against the other objects
   /// (as detect()'s object_contacts()) with its holder posed as in `state`,
   /// without changing the world; empty when it is not held.
