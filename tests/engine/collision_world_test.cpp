@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/primitive_fit.h"
@@ -228,6 +229,57 @@ TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
     }
   }
   EXPECT_GT(touching, 100);  // the shell is mostly within reach of the wall
+}
+
+// clearance() is a lower bound on how far a sensor's surface is from the
+// object (so a path may move it that far untested), 0 once the sensor
+// reaches into the object's box, and close to the true gap far away.
+TEST(SensorContactStates, ClearanceNeverExceedsTheTrueGap) {
+  const auto mesh = cylinder_mesh(0.035, 0.12, 48);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Vector3d(0.1, 0.9, 0.3);
+  pose.linear() = Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Scene s = one_object(mesh);
+  s.objects[0].world_from_object = pose;
+  CollisionWorld world(s);
+  LoneSensor probe;
+  const double r = 0.008;
+  const SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Segment, 2, 'r'};
+  const SensorId id = world.add_sensors(0, std::span(&def, 1));
+  std::vector<SensorContact> queried;
+  std::uint32_t seed = 20261218;
+  auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / double(1 << 24);
+  };
+  int free = 0;
+  for (int k = 0; k < 400; ++k) {
+    // Centres from inside the wall to 30 cm out.
+    const double a = 2 * EIGEN_PI * uniform(), y = -0.2 + 0.4 * uniform();
+    const double rho = 0.02 + 0.3 * uniform();
+    const Vector3d local(rho * std::cos(a), y, rho * std::sin(a));
+    probe.place(pose * local);
+    double nearest = 1e9;
+    for (const auto& t : mesh->triangles)
+      nearest = std::min(nearest, (closest_on_triangle(local, mesh->vertices[t[0]], mesh->vertices[t[1]],
+                                                       mesh->vertices[t[2]]) - local).norm());
+    const double c = world.clearance(std::span(&id, 1), probe.state);
+    ASSERT_GE(c, 0.0);
+    EXPECT_LE(c, std::max(0.0, nearest - r) + 1e-12) << "centre " << local.transpose();
+    if (c > 0.0) {
+      ++free;
+      world.query(std::span(&id, 1), probe.state, queried);
+      EXPECT_TRUE(queried.empty());
+    }
+    if (nearest < r) {
+      EXPECT_EQ(c, 0.0);
+    }
+  }
+  EXPECT_GT(free, 200);  // most of the shell is clear of the object's box
+  probe.place(pose * Vector3d(0, 1.0, 0));  // 1 m above the top, along the axis
+  EXPECT_NEAR(world.clearance(std::span(&id, 1), probe.state), 1.0 - 0.06 - r, 0.1);
+  EXPECT_EQ(world.clearance(std::span(&id, 1), probe.state, 0), std::numeric_limits<double>::infinity())
+      << "nothing but the ignored object";
 }
 
 // A pass remembers each sensor-object answer with the sensor's centre in
