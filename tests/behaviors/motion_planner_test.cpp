@@ -82,5 +82,24 @@ TEST(MotionPlanner, SegmentsAreCheckedSoFinelyThatNoPointSkipsAThinObstacle) {
   EXPECT_DOUBLE_EQ(grouped.travel(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0.2, 0.3)), 0.1 + 0.3);
 }
 
+TEST(MotionPlanner, ClearanceSkipsOnlyPosturesThatCannotMeetAnything) {
+  // The same 4 mm slab, with each posture's distance to it: the check finds
+  // it with a few checks where the fine steps take hundreds, and still never
+  // jumps it.
+  auto valid = [](const Eigen::VectorXd& p) { return !(p.x() > 0.500 && p.x() < 0.504); };
+  auto distance = [&](const Eigen::VectorXd& p) {
+    return valid(p) ? std::max(0.0, std::max(0.500 - p.x(), p.x() - 0.504)) : -1.0;
+  };
+  const SegmentCheck fine{valid, Eigen::Vector2d(1, 1), {}, 0.003};
+  const SegmentCheck skipping{valid, Eigen::Vector2d(1, 1), {}, 0.003, distance};
+  int fine_checks = 0, skipping_checks = 0;
+  EXPECT_FALSE(fine.clear(Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.8, 0.5), &fine_checks));
+  EXPECT_FALSE(skipping.clear(Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.8, 0.5), &skipping_checks));
+  EXPECT_LT(skipping_checks, fine_checks / 4);
+  EXPECT_TRUE(skipping.clear(Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.499, 0.5)));
+  EXPECT_TRUE(skipping.clear(Eigen::Vector2d(0.505, 0.5), Eigen::Vector2d(0.9, 0.5)));
+  EXPECT_FALSE(skipping.clear(Eigen::Vector2d(0.9, 0.5), Eigen::Vector2d(0.1, 0.5))) << "either way";
+}
+
 }  // namespace
 }  // namespace prehend::detail
