@@ -105,14 +105,21 @@ class ResolutionValidator : public ob::MotionValidator {
     const int n = static_cast<int>(query_.start.size());
     const Eigen::VectorXd a = to_vector(s1, n), b = to_vector(s2, n);
     const int steps = segment_.steps(a, b);
-    for (int k = 1; k <= steps; ++k) {
+    const double per_step = segment_.travel(a, b) / steps;
+    for (int k = 1; k <= steps;) {
       ++checks_;
-      if (!query_.valid(a + (double(k) / steps) * (b - a))) {
+      const Eigen::VectorXd x = a + (double(k) / steps) * (b - a);
+      // -1: not valid; else how far the checked points may move (0 without a clearance).
+      const double free = query_.clearance ? query_.clearance(x) : (query_.valid(x) ? 0.0 : -1.0);
+      if (free < 0.0) {
+        // The steps skipped before this one were within the last clearance: valid.
         last_valid.second = double(k - 1) / steps;
         if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
         ++invalid_;
         return false;
       }
+      const double skip = per_step > 0.0 ? std::floor(free / per_step) : double(steps);
+      k = k == steps ? steps + 1 : static_cast<int>(std::min<double>(steps, k + std::max(1.0, skip)));
     }
     ++valid_;
     return true;
@@ -169,8 +176,9 @@ HandLevers hand_sensor_levers(const Body& body, const BodyState& now, const Hand
 JointSpacePath plan_joint_path(const JointSpaceQuery& query) {
   JointSpacePath out;
   if (!query.valid(query.start) || !query.valid(query.goal)) return out;
-  const SegmentCheck segment{query.valid, query.levers, query.groups, query.max_step};
-  const SegmentCheck search{query.valid, query.levers, query.groups, std::max(query.search_step, query.max_step)};
+  const SegmentCheck segment{query.valid, query.levers, query.groups, query.max_step, query.clearance};
+  const SegmentCheck search{query.valid, query.levers, query.groups, std::max(query.search_step, query.max_step),
+                            query.clearance};
   if (segment.clear(query.start, query.goal, &out.checks)) {
     out.waypoints = {query.start, query.goal};
     out.direct = true;

@@ -26,6 +26,9 @@ struct JointSpaceQuery {
   Eigen::VectorXd lower, upper;  ///< the DOFs' limits
   /// Whether a posture (one value per planned DOF) is clear of the scene.
   std::function<bool(const Eigen::VectorXd&)> valid;
+  /// Optional, as SegmentCheck::clearance: -1 where `valid` is false, else
+  /// how far every checked point may move and stay clear.
+  std::function<double(const Eigen::VectorXd&)> clearance;
   /// m per rad of each DOF: the farthest any checked point (a hand sensor)
   /// is from its axis, so that |Δq|·levers bounds how far any of them moves.
   Eigen::VectorXd levers;

@@ -11,6 +11,7 @@
 #include <cassert>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <span>
 #include <tuple>
@@ -510,6 +511,17 @@ std::optional<JointPath> plan_way(WayQuery& w) {
       if (!clear_on_way(x)) return false;
     }
     return true;
+  };
+  transport.clearance = [&](const Eigen::VectorXd& t) {
+    Eigen::VectorXd x(n);
+    x.head(nt) = t;
+    double free = std::numeric_limits<double>::infinity();
+    for (double b : {0.0, 0.5, 1.0}) {
+      for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
+      free = std::min(free, w.check.free_distance(posed(x), finger_values, false));
+      if (free < 0.0) return -1.0;
+    }
+    return free;
   };
   const JointSpacePath way = plan_joint_path(transport);
   if (!way.found() || !assemble(way.waypoints, approach, waypoints, lengths)) return std::nullopt;
