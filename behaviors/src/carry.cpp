@@ -150,7 +150,8 @@ class HandPathCheck {
 
 // The carry as a path in joint space over the arm and the trunk: the wrist
 // along the straight line, its orientation kept (or, where the arm cannot,
-// tilted by up to 10 deg), the trunk straightening to `spine_goal` on the
+// tilted by up to 10 deg, or turned about the vertical by up to 45), the
+// trunk straightening to `spine_goal` on the
 // same progress; sampled every centimetre and checked as HandPathCheck says.
 // Empty when a sample is out of reach or a posture not clear.
 JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::Vector3d& offset,
@@ -179,17 +180,38 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
     return x;
   };
   std::vector<Eigen::VectorXd> waypoints{values(now.q)};
+  double heading = 0.0;  // rad the wrist has turned about the vertical so far
   for (int k = 1; k <= samples; ++k) {
     const double f = double(k) / samples;
     for (std::size_t i = 0; i < spine.size(); ++i) s.q[spine[i]] = now.q[spine[i]] + f * (spine_goal[i] - now.q[spine[i]]);
     forward_kinematics(body, s);
     for (DofId d : spine) q[d] = s.q[d];
-    Eigen::Isometry3d goal = from;
-    goal.translation() += f * offset;
+    auto goal_turned = [&](double turn) {
+      Eigen::Isometry3d goal = from;
+      goal.translation() += f * offset;
+      goal.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) * from.linear();
+      return goal;
+    };
     Eigen::VectorXd tried = q;
-    if (!ik.solve(s, goal, tried, track).converged()) {
+    if (!ik.solve(s, goal_turned(heading), tried, track).converged()) {
       tried = q;
-      if (!ik.solve(s, goal, tried, tilt).converged()) return {};
+      if (!ik.solve(s, goal_turned(heading), tried, tilt).converged()) {
+        // Where the wrist cannot keep its heading (a glass carried across
+        // the body: its deviation at the limit), the hand turns about the
+        // vertical a little more, what it holds staying upright, as a
+        // person's forearm turns with it: at most 5 deg a sample, 45 in all.
+        bool turned = false;
+        for (double step : {5.0, -5.0}) {
+          const double turn = heading + step * detail::kDeg;
+          if (std::abs(turn) > 45.0 * detail::kDeg) continue;
+          tried = q;
+          if (!ik.solve(s, goal_turned(turn), tried, tilt).converged()) continue;
+          heading = turn;
+          turned = true;
+          break;
+        }
+        if (!turned) return {};
+      }
     }
     q = tried;
     waypoints.push_back(values(q));

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 #include <span>
 #include <tuple>
@@ -73,6 +74,8 @@ class ClearanceCheck {
     support_depth_ = 0.0;
     for (const SensorContact& c : contacts_) {
       const bool support = ctx_.scene.objects[c.object].support;
+      if (const auto left = touched_at_start_.find(c.object); left != touched_at_start_.end() && c.depth <= left->second)
+        continue;  // what the hand touched where it started, no deeper
       if (c.object == target_) {
         target = target || c.state == ContactState::Collide;
       } else if (resting && support) {
@@ -161,6 +164,17 @@ class ClearanceCheck {
 
   /// Accept wraps that close on fewer than all their fingers (see closes_on_target).
   void relax(bool relaxed) { relaxed_ = relaxed; }
+  /// The hand starts in the posture (q, finger_values): what it touches
+  /// there, other than the target, it may go on touching no deeper than it
+  /// does there (1 um more), so that it can move away from it (a hand that
+  /// has just let go of a glass, still round it).
+  void start_at(const Eigen::VectorXd& q, const std::vector<double>& finger_values) {
+    touched_at_start_.clear();
+    pose(q, finger_values);
+    ctx_.world.query(sensors_, scratch_, contacts_);
+    for (const SensorContact& c : contacts_)
+      if (c.object != target_) touched_at_start_[c.object] = std::max(touched_at_start_[c.object], c.depth + 1e-6);
+  }
   /// Closing fingers slide along the supports (GraspBehavior: a pinch of a
   /// part lower than the fingertips).
   void slide_on_supports(bool slides) { slides_ = slides; }
@@ -268,6 +282,7 @@ class ClearanceCheck {
   std::vector<SensorId> sensors_;
   std::vector<DofId> fingers_;
   std::vector<SensorContact> contacts_;
+  std::map<ObjectId, double> touched_at_start_;  // object: the deepest the hand may be in it (m)
   double support_depth_ = 0.0;
   Eigen::VectorXd last_q_;  // what pose() was last given
   bool relaxed_ = false;
@@ -431,9 +446,11 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     track.max_attempts = 1;
     const Eigen::Isometry3d start_pose = w.ik.tool_pose(w.now, w.now.q);
     // Via points 60% of the way, then early on (up first, for a hand that
-    // starts below the table's edge).
+    // starts below the table's edge), then straight up from where it is (a
+    // hand that has just let go of a glass, still round it).
     static constexpr std::pair<double, double> kVias[] = {{0.0, 0.0},  {0.6, 0.06}, {0.6, 0.12}, {0.6, 0.2},
-                                                          {0.25, 0.06}, {0.25, 0.12}, {0.25, 0.2}};
+                                                          {0.25, 0.06}, {0.25, 0.12}, {0.25, 0.2}, {0.0, 0.12},
+                                                          {0.0, 0.2}};
     for (const auto& [at, lift] : kVias) {
       std::vector<Eigen::Isometry3d> legs{start_pose};
       if (lift > 0.0) {
@@ -566,6 +583,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
   const bool flat_pinch = type.reference == GraspReference::Pinch && lower_than_fingertips(body, side, object, part);
   check.slide_on_supports(fingertips_slide(body, side, object, part, type));
+  check.start_at(now.q, current);
   IkOptions start;
   start.max_attempts = 3;
   // A candidate pose is first tried from the current posture alone: of the
