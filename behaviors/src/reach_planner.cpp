@@ -742,6 +742,23 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
       c.cost = candidate.cost;
       const BodyState& state = leaned_states[candidate.lean];
       const ArmIk ik(body, *hand.arm, c.wrist_from_tool);
+      // Beyond the arm's reach from its first joint no posture gets there
+      // (in the scenario suite, most candidates of a low or far target):
+      // not solved, and not tried again with restarts.
+      const double beyond =
+          (c.world_from_tool.translation() - state.world_from_joint[hand.arm->joints.front()].translation()).norm() -
+          ik.reach();
+      if (beyond > start.position_tolerance) {  // as ArmIk::solve's own test
+        ik_failed[i] = 0;
+        if (beyond < best_residual) {
+          best_residual = beyond;
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "part '%s' of '%s' is out of reach (%.3f m beyond the arm's reach)",
+                        part.name.c_str(), object.name.c_str(), beyond);
+          best_reason = buf;
+        }
+        continue;
+      }
       Eigen::VectorXd q = state.q;
       const IkResult at = ik.solve(state, c.world_from_tool, q, pass == 0 ? first_try : start);
       ik_failed[i] = !at.converged();

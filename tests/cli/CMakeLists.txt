@@ -50,7 +50,7 @@ endif()
 set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
 prehend_cli_test(validate_plan 0 "take_glass.xml: ok \\(1 top-level steps, scene .*kitchen.xml, human alice\\)" validate ${EXAMPLES}/take_glass.xml)
 prehend_cli_test(run_take_glass 0 "success after .*grasp: right hand, medium-wrap on 'glass' part 'body': fingers touching \\[1,2,3,4,5\\].*wrote .*report.json" run ${EXAMPLES}/take_glass.xml --out ${CMAKE_CURRENT_BINARY_DIR}/out_take_glass)
-prehend_cli_test(run_unreachable 1 "FAILED.*failure: .*glass_far_away.xml:4: plan/take\\[glass\\]/reach: cannot reach: part 'body' of 'glass' is out of reach \\(residual 1\\.[0-9]+ m" run ${EXAMPLES}/failing/glass_far_away.xml --out ${CMAKE_CURRENT_BINARY_DIR}/out_far)
+prehend_cli_test(run_unreachable 1 "FAILED.*failure: .*glass_far_away.xml:4: plan/take\\[glass\\]/reach: cannot reach: part 'body' of 'glass' is out of reach \\(1\\.[0-9]+ m beyond the arm.s reach\\)" run ${EXAMPLES}/failing/glass_far_away.xml --out ${CMAKE_CURRENT_BINARY_DIR}/out_far)
 prehend_cli_test(run_bad_plan 2 "error: .*bad_plan.xml:5: no object 'cup' in the scene" run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_plan.xml --out ${CMAKE_CURRENT_BINARY_DIR}/out_bad)
 prehend_cli_test(schema_plan 0 "<xs:complexType name=\"take\">" schema plan)
 # A bad plan writes nothing.

@@ -569,7 +569,7 @@ TEST(Examples, GlassTwoMetresAwayCannotBeReached) {
   EXPECT_FALSE(r.success);
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.behaviors.at(0).outcome.kind, OutcomeKind::CannotReach);
-  EXPECT_NE(r.behaviors.at(0).outcome.reason.find("out of reach (residual 1."), std::string::npos)
+  EXPECT_NE(r.behaviors.at(0).outcome.reason.find("out of reach (1."), std::string::npos)
       << r.behaviors.at(0).outcome.reason;
   EXPECT_FALSE(r.behaviors.at(1).started);
   EXPECT_NE(r.failure.find("glass_far_away.xml:4: plan/take[glass]/reach: cannot reach"), std::string::npos) << r.failure;
