@@ -372,7 +372,7 @@ void PlaceBehavior::on_start(BehaviorContext& ctx) {
     // The spine's leans, then (a tall person over a low table) the hips'
     // too, 10-50 deg more, as the reach does where the spine is not enough.
     const std::vector<DofId> trunk = trunk_flexion_dofs(body, true);
-    const bool bent = detail::trunk_dofs_moved_from(body, state.q).size() > spine.size();
+    const bool bent = detail::hinge_bent(body, state.q);
     std::vector<std::pair<double, double>> leans;  // (per spine joint, at the hips), deg
     for (double lean : {0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) leans.emplace_back(lean, 0.0);
     if (trunk.size() > spine.size())

@@ -44,13 +44,29 @@ inline bool is_hand_sensor(const Hand& hand, SensorId sensor) {
   return sensor >= hand.first_sensor && sensor <= palm_sensor(hand);
 }
 
-/// The trunk's flexion DOFs a path from posture q moves: the spine's, and
-/// the hip hinge only when q has it bent (a path back moves it). The hinge
-/// moves the whole body above the hips, so a check of a path over it poses
-/// all of it: paths leave it out unless they move it.
-inline std::vector<DofId> trunk_dofs_moved_from(const Body& body, const Eigen::VectorXd& q) {
+/// Whether posture q bends the trunk from the hips (the hip hinge).
+inline bool hinge_bent(const Body& body, const Eigen::VectorXd& q) {
   const std::optional<DofId> hinge = body.find_dof("humanoid_root.flexion");
-  return trunk_flexion_dofs(body, hinge && q[*hinge] != 0.0);
+  return hinge && q[*hinge] != 0.0;
+}
+
+/// The spine's twist DOFs, vl1's and vt6's (+ turns the trunk to the left).
+inline std::array<DofId, 2> trunk_twist_dofs(const Body& body) { return {body.dof("vl1.twist"), body.dof("vt6.twist")}; }
+
+/// A twist of the trunk by `twist` degrees on trunk_twist_dofs, shared as
+/// their ranges are (vl1 ±15, vt6 ±30): a third and two thirds.
+inline std::array<double, 2> twist_shares(double twist) { return {twist / 3.0 * kDeg, 2.0 * twist / 3.0 * kDeg}; }
+
+/// The trunk's DOFs a path from posture q moves: the spine's flexion, the
+/// hip hinge only when q has it bent (a path back moves it), and the
+/// spine's twist when q has it twisted. The hinge moves the whole body
+/// above the hips, so a check of a path over it poses all of it: paths
+/// leave it out unless they move it.
+inline std::vector<DofId> trunk_dofs_moved_from(const Body& body, const Eigen::VectorXd& q) {
+  std::vector<DofId> dofs = trunk_flexion_dofs(body, hinge_bent(body, q));
+  const std::array<DofId, 2> twist = trunk_twist_dofs(body);
+  if (q[twist[0]] != 0.0 || q[twist[1]] != 0.0) dofs.insert(dofs.end(), twist.begin(), twist.end());
+  return dofs;
 }
 
 /// A forward lean of `lean` degrees on trunk_flexion_dofs: the spine takes

@@ -552,6 +552,8 @@ std::string ReachPlan::describe() const {
   std::string d = target.describe();
   if (planned) d += ", round what was in the way (motion planner)";
   if (lean > 0) d += ", leaning forward " + std::to_string(static_cast<int>(lean)) + " deg";
+  if (twist != 0)
+    d += ", the trunk turned " + std::to_string(static_cast<int>(std::abs(twist))) + " deg to the " + (twist > 0 ? "left" : "right");
   if (thumb_variant > 0) d += ", thumb placement " + std::to_string(thumb_variant);
   if (opening > 0) d += ", pre-shape opened " + std::to_string(static_cast<int>(opening * 100)) + "% towards wide";
   return d;
@@ -605,9 +607,14 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // the hinge only for the hip hinge's leans, or back from one.
   const std::vector<DofId> spine = trunk_flexion_dofs(body, true);
   const std::vector<DofId> spine_moved = detail::trunk_dofs_moved_from(body, now.q);
-  const bool bent = spine_moved.size() == spine.size() && spine.size() > 2;
+  const bool bent = detail::hinge_bent(body, now.q);
+  const std::array<DofId, 2> twist_dofs = detail::trunk_twist_dofs(body);
+  std::vector<DofId> spine_twisted = spine_moved;  // a path that twists the trunk
+  for (DofId d : twist_dofs)
+    if (std::find(spine_twisted.begin(), spine_twisted.end(), d) == spine_twisted.end()) spine_twisted.push_back(d);
   const HandLevers hand_levers = hand_sensor_levers(body, now, hand, spine_moved, true);
   const HandLevers hinged_levers = hand_sensor_levers(body, now, hand, spine, true);
+  const HandLevers twisted_levers = hand_sensor_levers(body, now, hand, spine_twisted, true);
   double best_residual = 1e9;
   std::string best_reason = "no grasp pose found";  // replaced below
   int reachable = 0, blocked_at = 0, blocked_closing = 0, blocked_pre = 0, blocked_path = 0;
@@ -621,6 +628,21 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   for (double lean : kAllLeans)
     if (lean <= detail::kSpineLean || spine.size() > 2) kLeans.push_back(lean);  // a body without the hinge stops at 80
   if (only_lean) kLeans = {*only_lean};
+  const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= detail::kSpineLean; }));
+  const int kUntwisted = static_cast<int>(kLeans.size());
+  // Then, for a part across the body from the hand (a right hand reaching
+  // left of the midline), the spine's leans with the trunk turned towards
+  // it by 20 or 40 deg, as people turn to reach across: searched when the
+  // spine's leans alone get no grasp, before bending from the hips. Not
+  // for a two-handed take's second reach (one lean for both).
+  std::vector<double> kTwists(kLeans.size(), 0.0);  // deg, + to the left
+  const double across = (now.world_from_body.inverse() * object.world_from_object.translation()).x();  // + left
+  if (!only_lean && (side == 'r' ? across > 0.0 : across < 0.0))
+    for (double twist : {20.0, 40.0})
+      for (int l = 0; l < kSpineLeans; ++l) {
+        kTwists.push_back(side == 'r' ? twist : -twist);
+        kLeans.push_back(kLeans[static_cast<std::size_t>(l)]);
+      }
   const int kLeanCount = static_cast<int>(kLeans.size());
   std::vector<BodyState> leaned_states;
   // Candidates are (cost, pose, lean) keys, cheapest first, equal costs in
@@ -638,6 +660,10 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     BodyState state = now;
     const std::vector<double> shares = detail::lean_shares(spine, kLeans[l]);
     for (std::size_t k = 0; k < spine.size(); ++k) state.q[spine[k]] = now.q[spine[k]] + shares[k];
+    if (kTwists[l] != 0.0) {
+      const std::array<double, 2> turn = detail::twist_shares(kTwists[l]);
+      for (std::size_t k = 0; k < twist_dofs.size(); ++k) state.q[twist_dofs[k]] = turn[k];
+    }
     body.constrain(state.q);
     forward_kinematics(body, state);
     leaned_states.push_back(std::move(state));
@@ -645,15 +671,15 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   std::vector<std::size_t> cursor(kLeans.size(), 0);
   // The leans a search draws from: the spine's first, the hip hinge's only
   // where none of those gets the hand there (a person bends from the hips
-  // for a low table, not for a glass within reach).
-  const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= detail::kSpineLean; }));
+  // for a low table, not for a glass within reach), the twisted ones
+  // between (searches, below).
   int first_lean = 0, end_lean = kSpineLeans;
   auto next_candidate = [&](Candidate& out) {
     int best = -1;
     double best_cost = 0.0;
     for (int l = first_lean; l < end_lean; ++l) {
       if (cursor[l] == poses.size()) continue;
-      const double cost = poses[cursor[l]].cost + lean_cost(kLeans[l]);
+      const double cost = poses[cursor[l]].cost + lean_cost(kLeans[l]) + lean_cost(std::abs(kTwists[l]));
       if (best < 0 || cost < best_cost) {
         best = l;
         best_cost = cost;
@@ -677,8 +703,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     const ArmIk ik(body, *hand.arm, d.c.wrist_from_tool);
     const HandPostures& postures = variants[d.variant].postures;
     const bool hinged = kLeans[d.lean] > detail::kSpineLean || bent;
-    const std::vector<DofId>& path_spine = hinged ? spine : spine_moved;
-    const HandLevers& levers = hinged ? hinged_levers : hand_levers;
+    const bool twisted = kTwists[d.lean] != 0.0;
+    const std::vector<DofId>& path_spine = hinged ? spine : twisted ? spine_twisted : spine_moved;
+    const HandLevers& levers = hinged ? hinged_levers : twisted ? twisted_levers : hand_levers;
     WayQuery way_query{check, body, now, leaned_states[d.lean], ik, path_spine, finger_dofs, current, postures.wide,
                        postures.preshape, d.q_pre, d.pre, d.c.world_from_tool, levers.levers, levers.groups,
                        ctx.world.tolerance(), d.seed, use_planner};
@@ -694,6 +721,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     plan.thumb_variant = variants[d.variant].thumb;
     plan.opening = variants[d.variant].opening;
     plan.lean = kLeans[d.lean];
+    plan.twist = kTwists[d.lean];
     --blocked_path;
     return true;
   };
@@ -703,23 +731,27 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // the spine's leans, then, when the arm reaches no pose with those, both
   // with the hip hinge's (the reported counts are the last round's that
   // reached a pose).
+  enum class Leans { Spine, Hinge, Twisted };
   struct Search {
-    bool hinge;
+    Leans leans;
     int round;
   };
-  std::vector<Search> searches{{false, 0}, {false, 1}};
-  if (kSpineLeans < kLeanCount) searches.insert(searches.end(), {{true, 0}, {true, 1}});
+  std::vector<Search> searches{{Leans::Spine, 0}, {Leans::Spine, 1}};
+  if (kUntwisted < kLeanCount) searches.insert(searches.end(), {{Leans::Twisted, 0}, {Leans::Twisted, 1}});
+  if (kSpineLeans < kUntwisted) searches.insert(searches.end(), {{Leans::Hinge, 0}, {Leans::Hinge, 1}});
   std::array<int, 5> reported{};
+  bool skip_hinge = false;
   for (const Search& search : searches) {
   if (!path.empty()) break;
   const int round = search.round;
   if (&search != &searches.front()) {
+    if (search.leans == Leans::Hinge && round == 0) skip_hinge = reachable > 0 || reported[0] > 0;
+    if (search.leans == Leans::Hinge && skip_hinge) continue;
     if (round == 1 && reachable == 0) continue;
-    if (search.hinge && round == 0 && (reachable > 0 || reported[0] > 0)) break;
     if (reachable > 0) reported = {reachable, blocked_at, blocked_closing, blocked_pre, blocked_path};
     check.relax(round == 1);
-    first_lean = search.hinge ? kSpineLeans : 0;
-    end_lean = search.hinge ? kLeanCount : kSpineLeans;
+    first_lean = search.leans == Leans::Spine ? 0 : search.leans == Leans::Hinge ? kSpineLeans : kUntwisted;
+    end_lean = search.leans == Leans::Spine ? kSpineLeans : search.leans == Leans::Hinge ? kUntwisted : kLeanCount;
     reachable = blocked_at = blocked_closing = blocked_pre = blocked_path = 0;
     std::fill(cursor.begin(), cursor.end(), 0);
     tried.clear();

@@ -24,6 +24,7 @@ struct ReachPlan {
   bool planned = false;  ///< the transport went round something (the motion planner), not straight
   GraspTarget target;
   double lean = 0.0;   ///< trunk flexion (deg), split between vl1 and vt6
+  double twist = 0.0;  ///< trunk twist (deg, + to the left), split between vl1 and vt6
   int thumb_variant = 0;
   double opening = 0.0;  ///< how far the pre-shape is opened towards the wide posture (0..1)
   std::string failure;  ///< why there is no plan

@@ -414,6 +414,25 @@ TEST(Plans, ATallPersonSetsTheGlassDownOnALowTableAndStandsUpAgain) {
   for (DofId d : trunk_flexion_dofs(r.body)) EXPECT_NEAR(end[d], 0.0, 1e-9) << r.body.dof_name(d);
 }
 
+TEST(Plans, ARightHandReachesAcrossTheBodyByTurningTheTrunkNotBendingFromTheHips) {
+  // A glass 35 cm to the left: the spine's leans alone get the right hand
+  // nowhere near; a person turns towards it (before this, the planner bent
+  // 110 deg from the hips). The retract turns the trunk back.
+  const auto [plan, r] =
+      run_on_scenario_scene("dining_table_across.xml", "<take object=\"glass\" hand=\"right\"/><place/><retract/>");
+  ASSERT_TRUE(r.success);
+  EXPECT_NE(r.behaviors.at(0).detail.find("turned"), std::string::npos) << r.behaviors.at(0).detail;
+  const DofId hinge = r.body.dof("humanoid_root.flexion"), vt6 = r.body.dof("vt6.twist");
+  double most_twist = 0.0, most_hinge = 0.0;
+  for (const RecordedFrame& f : r.recording.frames) {
+    most_twist = std::max(most_twist, f.q[vt6]);
+    most_hinge = std::max(most_hinge, std::abs(f.q[hinge]));
+  }
+  EXPECT_GT(most_twist, 10.0 * kDeg) << "turned to the left";
+  EXPECT_EQ(most_hinge, 0.0);
+  for (DofId d : {r.body.dof("vl1.twist"), vt6}) EXPECT_NEAR(r.recording.frames.back().q[d], 0.0, 1e-9);
+}
+
 TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
   // The handle sticks out 10 cm over the front edge and sags below the
   // bench's top there: the head and the handle over the bench land on it.
