@@ -632,9 +632,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   const int kUntwisted = static_cast<int>(kLeans.size());
   // Then, for a part across the body from the hand (a right hand reaching
   // left of the midline), the spine's leans with the trunk turned towards
-  // it by 20 or 40 deg, as people turn to reach across: searched when the
-  // spine's leans alone get no grasp, before bending from the hips. Not
-  // for a two-handed take's second reach (one lean for both).
+  // it by 20 or 40 deg, as people turn to reach across: searched where the
+  // spine's leans alone get the arm to no pose, before bending from the
+  // hips. Not for a two-handed take's second reach (one lean for both).
   std::vector<double> kTwists(kLeans.size(), 0.0);  // deg, + to the left
   const double across = (now.world_from_body.inverse() * object.world_from_object.translation()).x();  // + left
   if (!only_lean && (side == 'r' ? across > 0.0 : across < 0.0))
@@ -729,8 +729,8 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   // that, poses raised off the support at any stand-off, flatter openings
   // over it, and wraps whose other fingers rest on the support. Both with
   // the spine's leans, then, when the arm reaches no pose with those, both
-  // with the hip hinge's (the reported counts are the last round's that
-  // reached a pose).
+  // with the trunk turned (a part across the body), then both with the hip
+  // hinge's (the reported counts are the last round's that reached a pose).
   enum class Leans { Spine, Hinge, Twisted };
   struct Search {
     Leans leans;
@@ -740,13 +740,15 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   if (kUntwisted < kLeanCount) searches.insert(searches.end(), {{Leans::Twisted, 0}, {Leans::Twisted, 1}});
   if (kSpineLeans < kUntwisted) searches.insert(searches.end(), {{Leans::Hinge, 0}, {Leans::Hinge, 1}});
   std::array<int, 5> reported{};
-  bool skip_hinge = false;
+  // Whether the spine's leans got the arm to any pose: then neither
+  // turning nor bending from the hips is what is missing.
+  std::optional<bool> spine_reached;
   for (const Search& search : searches) {
   if (!path.empty()) break;
   const int round = search.round;
   if (&search != &searches.front()) {
-    if (search.leans == Leans::Hinge && round == 0) skip_hinge = reachable > 0 || reported[0] > 0;
-    if (search.leans == Leans::Hinge && skip_hinge) continue;
+    if (search.leans != Leans::Spine && !spine_reached) spine_reached = reachable > 0 || reported[0] > 0;
+    if (search.leans != Leans::Spine && *spine_reached) break;
     if (round == 1 && reachable == 0) continue;
     if (reachable > 0) reported = {reachable, blocked_at, blocked_closing, blocked_pre, blocked_path};
     check.relax(round == 1);
