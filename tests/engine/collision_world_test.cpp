@@ -176,55 +176,80 @@ Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3
 // its centre is within one radius of some triangle, and the answer is the
 // nearest point (the deepest overlap), whichever of the pass and the query
 // gives it.
-TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
-  const auto mesh = cylinder_mesh(0.035, 0.12, 48);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Vector3d(0.1, 0.9, 0.3);
-  pose.linear() = Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  Scene s = one_object(mesh);
-  s.objects[0].world_from_object = pose;
-  CollisionWorld world(s);
+// A sensor of radius 8 mm near a closed cylinder mesh turned off every axis,
+// and a repeatable stream of uniform numbers for placing it.
+struct ProbeNearTurnedCylinder {
+  std::shared_ptr<const TriangleMesh> mesh = cylinder_mesh(0.035, 0.12, 48);
+  Eigen::Isometry3d pose = [] {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Vector3d(0.1, 0.9, 0.3);
+    p.linear() = Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    return p;
+  }();
+  Scene s = [this] {
+    Scene scene = one_object(mesh);
+    scene.objects[0].world_from_object = pose;
+    return scene;
+  }();
+  CollisionWorld world{s};
   LoneSensor probe;
-  const double r = 0.008;
-  const SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Segment, 2, 'r'};
-  const SensorId id = world.add_sensors(0, std::span(&def, 1));
-  std::vector<SensorContact> queried;
-  std::uint32_t seed = 20261212;
-  auto uniform = [&seed] {
+  double r = 0.008;
+  SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Segment, 2, 'r'};
+  SensorId id = world.add_sensors(0, std::span(&def, 1));
+  std::uint32_t seed;
+  explicit ProbeNearTurnedCylinder(std::uint32_t seed_) : seed(seed_) {}
+  double uniform() {
     seed = seed * 1664525u + 1013904223u;
     return (seed >> 8) / double(1 << 24);
-  };
-  int touching = 0;
-  for (int k = 0; k < 400; ++k) {
-    // Centres in a shell around the surface, from inside the wall to 1 cm out.
-    const double a = 2 * EIGEN_PI * uniform(), y = -0.07 + 0.14 * uniform();
-    const double rho = 0.024 + 0.02 * uniform();
+  }
+  // Puts the probe's centre at a random point (mesh frame, returned) at
+  // height within ±half_height and from rho_from to rho_to off the axis.
+  Vector3d place_at_random(double half_height, double rho_from, double rho_to) {
+    const double a = 2 * EIGEN_PI * uniform(), y = half_height * (2.0 * uniform() - 1.0);
+    const double rho = rho_from + (rho_to - rho_from) * uniform();
     const Vector3d local(rho * std::cos(a), y, rho * std::sin(a));
     probe.place(pose * local);
-    world.update_human(0, probe.state);
-    world.detect();
-    world.query(std::span(&id, 1), probe.state, queried);
-    double nearest = 1e9;
+    return local;
+  }
+  // The nearest point of any triangle to `local` (mesh frame) and its distance.
+  std::pair<Vector3d, double> nearest(const Vector3d& local) const {
+    double best = 1e9;
     Vector3d at = Vector3d::Zero();
     for (const auto& t : mesh->triangles) {
       const Vector3d q = closest_on_triangle(local, mesh->vertices[t[0]], mesh->vertices[t[1]], mesh->vertices[t[2]]);
-      if ((q - local).norm() < nearest) {
-        nearest = (q - local).norm();
+      if ((q - local).norm() < best) {
+        best = (q - local).norm();
         at = q;
       }
     }
+    return {at, best};
+  }
+};
+
+TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
+  ProbeNearTurnedCylinder f(20261212);
+  const double r = f.r;
+  std::vector<SensorContact> queried;
+  int touching = 0;
+  for (int k = 0; k < 400; ++k) {
+    // Centres in a shell around the surface, from inside the wall to 1 cm out.
+    const Vector3d local = f.place_at_random(0.07, 0.024, 0.044);
+    f.world.update_human(0, f.probe.state);
+    f.world.detect();
+    f.world.query(std::span(&f.id, 1), f.probe.state, queried);
+    const auto [at, nearest] = f.nearest(local);
     if (std::abs(nearest - r) < 1e-9) continue;  // grazing: either answer is right
     const bool expected = nearest < r;
-    ASSERT_EQ(world.contacts().size(), expected ? 1u : 0u) << "centre " << local.transpose() << ", nearest " << nearest;
+    ASSERT_EQ(f.world.contacts().size(), expected ? 1u : 0u) << "centre " << local.transpose() << ", nearest " << nearest;
     ASSERT_EQ(queried.size(), expected ? 1u : 0u);
     if (!expected) continue;
     ++touching;
-    for (const SensorContact& c : {world.contacts()[0], queried[0]}) {
+    for (const SensorContact& c : {f.world.contacts()[0], queried[0]}) {
       EXPECT_NEAR(c.depth, r - nearest, 1e-9);
-      EXPECT_LT((c.point - pose * at).norm(), 1e-9);
-      EXPECT_EQ(c.state, r - nearest > s.tolerance ? ContactState::Collide : ContactState::Contact);
+      EXPECT_LT((c.point - f.pose * at).norm(), 1e-9);
+      EXPECT_EQ(c.state, r - nearest > f.s.tolerance ? ContactState::Collide : ContactState::Contact);
       if (nearest > 1e-6) {
-        EXPECT_GT(c.normal.dot((pose * at - pose * local).normalized()), 1 - 1e-9);
+        EXPECT_GT(c.normal.dot((f.pose * at - f.pose * local).normalized()), 1 - 1e-9);
       }
     }
   }
@@ -235,40 +260,20 @@ TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
 // object (so a path may move it that far untested), 0 once the sensor
 // reaches into the object's box, and close to the true gap far away.
 TEST(SensorContactStates, ClearanceNeverExceedsTheTrueGap) {
-  const auto mesh = cylinder_mesh(0.035, 0.12, 48);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Vector3d(0.1, 0.9, 0.3);
-  pose.linear() = Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  Scene s = one_object(mesh);
-  s.objects[0].world_from_object = pose;
-  CollisionWorld world(s);
-  LoneSensor probe;
-  const double r = 0.008;
-  const SensorDef def{"probe", 0, Vector3d::Zero(), r, SensorKind::Segment, 2, 'r'};
-  const SensorId id = world.add_sensors(0, std::span(&def, 1));
+  ProbeNearTurnedCylinder f(20261218);
+  const double r = f.r;
   std::vector<SensorContact> queried;
-  std::uint32_t seed = 20261218;
-  auto uniform = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
-    return (seed >> 8) / double(1 << 24);
-  };
   int free = 0;
   for (int k = 0; k < 400; ++k) {
     // Centres from inside the wall to 30 cm out.
-    const double a = 2 * EIGEN_PI * uniform(), y = -0.2 + 0.4 * uniform();
-    const double rho = 0.02 + 0.3 * uniform();
-    const Vector3d local(rho * std::cos(a), y, rho * std::sin(a));
-    probe.place(pose * local);
-    double nearest = 1e9;
-    for (const auto& t : mesh->triangles)
-      nearest = std::min(nearest, (closest_on_triangle(local, mesh->vertices[t[0]], mesh->vertices[t[1]],
-                                                       mesh->vertices[t[2]]) - local).norm());
-    const double c = world.clearance(std::span(&id, 1), probe.state);
+    const Vector3d local = f.place_at_random(0.2, 0.02, 0.32);
+    const double nearest = f.nearest(local).second;
+    const double c = f.world.clearance(std::span(&f.id, 1), f.probe.state);
     ASSERT_GE(c, 0.0);
     EXPECT_LE(c, std::max(0.0, nearest - r) + 1e-12) << "centre " << local.transpose();
     if (c > 0.0) {
       ++free;
-      world.query(std::span(&id, 1), probe.state, queried);
+      f.world.query(std::span(&f.id, 1), f.probe.state, queried);
       EXPECT_TRUE(queried.empty());
     }
     if (nearest < r) {
@@ -276,9 +281,9 @@ TEST(SensorContactStates, ClearanceNeverExceedsTheTrueGap) {
     }
   }
   EXPECT_GT(free, 200);  // most of the shell is clear of the object's box
-  probe.place(pose * Vector3d(0, 1.0, 0));  // 1 m above the top, along the axis
-  EXPECT_NEAR(world.clearance(std::span(&id, 1), probe.state), 1.0 - 0.06 - r, 0.1);
-  EXPECT_EQ(world.clearance(std::span(&id, 1), probe.state, 0), std::numeric_limits<double>::infinity())
+  f.probe.place(f.pose * Vector3d(0, 1.0, 0));  // 1 m above the top, along the axis
+  EXPECT_NEAR(f.world.clearance(std::span(&f.id, 1), f.probe.state), 1.0 - 0.06 - r, 0.1);
+  EXPECT_EQ(f.world.clearance(std::span(&f.id, 1), f.probe.state, 0), std::numeric_limits<double>::infinity())
       << "nothing but the ignored object";
 }
 
