@@ -67,30 +67,6 @@ class ClearanceCheck {
   /// How far the hand was in a support at the last blocker() (m).
   double support_depth() const { return support_depth_; }
 
- private:
-  Blocker blocker_as_posed(bool resting) {
-    ctx_.world.query(sensors_, scratch_, contacts_);
-    bool target = false;
-    support_depth_ = 0.0;
-    for (const SensorContact& c : contacts_) {
-      const bool support = ctx_.scene.objects[c.object].support;
-      if (const auto left = touched_at_start_.find(c.object); left != touched_at_start_.end() && c.depth <= left->second)
-        continue;  // what the hand touched where it started, no deeper
-      if (c.object == target_) {
-        target = target || c.state == ContactState::Collide;
-      } else if (resting && support) {
-        // Resting on it, with half the tolerance left for the arm's tracking.
-        if (c.depth > 0.5 * ctx_.world.tolerance()) support_depth_ = std::max(support_depth_, c.depth);
-      } else {
-        return Blocker::Other;
-      }
-    }
-    if (target) return Blocker::Target;
-    return support_depth_ > 0.0 ? Blocker::Support : Blocker::None;
-  }
-
- public:
-
   /// Poses the scratch body: the arm's subtree alone when nothing outside
   /// it changed since the last call (most checks of a path), else all.
   void pose(const Eigen::VectorXd& q, const std::vector<double>& finger_values) {
@@ -180,6 +156,28 @@ class ClearanceCheck {
   void slide_on_supports(bool slides) { slides_ = slides; }
 
  private:
+  // What blocker() says of the scratch body as it is posed now.
+  Blocker blocker_as_posed(bool resting) {
+    ctx_.world.query(sensors_, scratch_, contacts_);
+    bool target = false;
+    support_depth_ = 0.0;
+    for (const SensorContact& c : contacts_) {
+      const bool support = ctx_.scene.objects[c.object].support;
+      if (const auto left = touched_at_start_.find(c.object); left != touched_at_start_.end() && c.depth <= left->second)
+        continue;  // what the hand touched where it started, no deeper
+      if (c.object == target_) {
+        target = target || c.state == ContactState::Collide;
+      } else if (resting && support) {
+        // Resting on it, with half the tolerance left for the arm's tracking.
+        if (c.depth > 0.5 * ctx_.world.tolerance()) support_depth_ = std::max(support_depth_, c.depth);
+      } else {
+        return Blocker::Other;
+      }
+    }
+    if (target) return Blocker::Target;
+    return support_depth_ > 0.0 ? Blocker::Support : Blocker::None;
+  }
+
   // Whether finger f, closed alone from the pre-shape with the rest of the
   // scratch body as it is, meets the target before a neighbour or the
   // support stops it: closed as the grasp closes it (FingerClosing, in the
