@@ -39,22 +39,26 @@ int SegmentCheck::steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) cons
   return std::max(1, static_cast<int>(std::ceil(travel(a, b) / max_step)));
 }
 
+double SegmentCheck::free_at(const Eigen::VectorXd& x) const {
+  if (clearance) return clearance(x);
+  return valid(x) ? 0.0 : -1.0;
+}
+
+int SegmentCheck::next_step(int k, int n, double per_step, double free) {
+  if (k >= n) return n + 1;
+  // No point can meet anything before it has moved `free`.
+  const double skip = per_step > 0.0 ? std::floor(free / per_step) : double(n);
+  return static_cast<int>(std::min<double>(n, k + std::max(1.0, skip)));
+}
+
 bool SegmentCheck::clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks) const {
   const int n = steps(a, b);
   const double per_step = travel(a, b) / n;  // how far a checked point moves in one step, at most
   for (int k = 0; k <= n;) {
     if (checks) ++*checks;
-    const Eigen::VectorXd x = a + (double(k) / n) * (b - a);
-    if (!clearance) {
-      if (!valid(x)) return false;
-      ++k;
-      continue;
-    }
-    const double free = clearance(x);
+    const double free = free_at(a + (double(k) / n) * (b - a));
     if (free < 0.0) return false;
-    // No point can meet anything before it has moved `free`.
-    const double skip = per_step > 0.0 ? std::floor(free / per_step) : double(n);
-    k = k == n ? n + 1 : static_cast<int>(std::min<double>(n, k + std::max(1.0, skip)));
+    k = next_step(k, n, per_step, free);
   }
   return true;
 }
@@ -108,9 +112,7 @@ class ResolutionValidator : public ob::MotionValidator {
     const double per_step = segment_.travel(a, b) / steps;
     for (int k = 1; k <= steps;) {
       ++checks_;
-      const Eigen::VectorXd x = a + (double(k) / steps) * (b - a);
-      // -1: not valid; else how far the checked points may move (0 without a clearance).
-      const double free = query_.clearance ? query_.clearance(x) : (query_.valid(x) ? 0.0 : -1.0);
+      const double free = segment_.free_at(a + (double(k) / steps) * (b - a));
       if (free < 0.0) {
         // The steps skipped before this one were within the last clearance: valid.
         last_valid.second = double(k - 1) / steps;
@@ -118,8 +120,7 @@ class ResolutionValidator : public ob::MotionValidator {
         ++invalid_;
         return false;
       }
-      const double skip = per_step > 0.0 ? std::floor(free / per_step) : double(steps);
-      k = k == steps ? steps + 1 : static_cast<int>(std::min<double>(steps, k + std::max(1.0, skip)));
+      k = SegmentCheck::next_step(k, steps, per_step, free);
     }
     ++valid_;
     return true;

@@ -70,6 +70,13 @@ struct SegmentCheck {
   int steps(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// Whether every posture on a → b is valid, the ends included.
   bool clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int* checks = nullptr) const;
+  /// -1 where posture x is not valid, else how far every checked point may
+  /// move from it and stay valid (0 without `clearance`).
+  double free_at(const Eigen::VectorXd& x) const;
+  /// The next step of n to check after a valid step k whose free distance
+  /// is `free`, each step moving a checked point by `per_step` at most
+  /// (n + 1 after the last).
+  static int next_step(int k, int n, double per_step, double free);
 };
 
 /// For each DOF of a path over a hand's arm, `spine` and (when `fingers`)

@@ -518,15 +518,6 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   transport.groups.assign(static_cast<std::size_t>(nt), -1);
   transport.max_step = w.max_step;
   transport.seed = w.seed;
-  transport.valid = [&](const Eigen::VectorXd& t) {
-    Eigen::VectorXd x(n);
-    x.head(nt) = t;
-    for (double b : {0.0, 0.5, 1.0}) {
-      for (std::size_t i = 0; i < nf; ++i) x[na + ns + i] = w.current[i] + b * (w.wide[i] - w.current[i]);
-      if (!clear_on_way(x)) return false;
-    }
-    return true;
-  };
   transport.clearance = [&](const Eigen::VectorXd& t) {
     Eigen::VectorXd x(n);
     x.head(nt) = t;
@@ -538,6 +529,7 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     }
     return free;
   };
+  transport.valid = [&](const Eigen::VectorXd& t) { return transport.clearance(t) >= 0.0; };
   const JointSpacePath way = plan_joint_path(transport);
   if (!way.found() || !assemble(way.waypoints, approach, waypoints, lengths)) return std::nullopt;
   w.planned = true;
