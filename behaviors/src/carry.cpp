@@ -151,9 +151,9 @@ class HandPathCheck {
 // The carry as a path in joint space over the arm and the trunk: the wrist
 // along the straight line, its orientation kept (or, where the arm cannot,
 // tilted by up to 10 deg, or turned about the vertical by up to 45), the
-// trunk straightening to `spine_goal` on the
-// same progress; sampled every centimetre and checked as HandPathCheck says.
-// Empty when a sample is out of reach or a posture not clear.
+// trunk straightening to `spine_goal` on the same progress; sampled every
+// centimetre and checked as HandPathCheck says. Empty when a sample is out
+// of reach or a posture not clear.
 JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::Vector3d& offset,
                      const std::vector<DofId>& spine, const std::vector<double>& spine_goal) {
   const Body& body = *ctx.actor.body;
