@@ -180,17 +180,23 @@ JointPath plan_carry(const BehaviorContext& ctx, const Hand& hand, const Eigen::
     return x;
   };
   std::vector<Eigen::VectorXd> waypoints{values(now.q)};
-  double heading = 0.0;  // rad the wrist has turned about the vertical so far
+  double heading = 0.0;  // rad the hand has turned about the vertical so far
+  const Eigen::Vector3d held_at =
+      hand.held ? Eigen::Vector3d(ctx.world.object_pose(*hand.held).translation()) : Eigen::Vector3d(from.translation());
   for (int k = 1; k <= samples; ++k) {
     const double f = double(k) / samples;
     for (std::size_t i = 0; i < spine.size(); ++i) s.q[spine[i]] = now.q[spine[i]] + f * (spine_goal[i] - now.q[spine[i]]);
     forward_kinematics(body, s);
     for (DofId d : spine) q[d] = s.q[d];
+    // The wrist's goal with the hand turned by `turn` about the vertical
+    // through what it holds (through the wrist when it holds nothing), so
+    // that the object stays on its straight line.
     auto goal_turned = [&](double turn) {
       Eigen::Isometry3d goal = from;
       goal.translation() += f * offset;
-      goal.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) * from.linear();
-      return goal;
+      const Eigen::Vector3d pivot = held_at + f * offset;
+      return Eigen::Isometry3d(Eigen::Translation3d(pivot) * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) *
+                               Eigen::Translation3d(-pivot) * goal);
     };
     Eigen::VectorXd tried = q;
     if (!ik.solve(s, goal_turned(heading), tried, track).converged()) {

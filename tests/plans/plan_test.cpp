@@ -433,6 +433,29 @@ TEST(Plans, ARightHandReachesAcrossTheBodyByTurningTheTrunkNotBendingFromTheHips
   for (DofId d : {r.body.dof("vl1.twist"), vt6}) EXPECT_NEAR(r.recording.frames.back().q[d], 0.0, 1e-9);
 }
 
+TEST(Plans, AGlassCarriedAcrossTheBodyStaysUprightWhileTheHandTurns) {
+  // A 1.60 m woman moves glass A 20 cm towards her midline and sets it
+  // down: her wrist's deviation reaches its limit, so the hand turns about
+  // the vertical on the way (plan_carry), the glass upright throughout.
+  const auto [plan, r] =
+      run_on_scenario_scene("seq_table_160.xml", "<take object=\"glass_a\" hand=\"right\" height=\"5cm\"/><move offset=\"20cm 0 0\"/><place/>");
+  ASSERT_TRUE(r.success);
+  const ObjectId glass = 1;
+  ASSERT_EQ(plan.scene.objects[glass].name, "glass_a");
+  double worst_tilt = 0.0, turned = 0.0;
+  const Eigen::Matrix3d start = r.recording.frames.front().objects.at(glass).linear();
+  for (const RecordedFrame& f : r.recording.frames) {
+    const Eigen::Matrix3d now = f.objects.at(glass).linear();
+    worst_tilt = std::max(worst_tilt, std::acos(std::clamp(now.col(1).dot(Eigen::Vector3d::UnitY()), -1.0, 1.0)));
+    turned = std::max(turned, Eigen::AngleAxisd(now * start.transpose()).angle());
+  }
+  EXPECT_LT(worst_tilt, 10.5 * kDeg) << "the glass's axis from the vertical";
+  EXPECT_GT(turned, 5.0 * kDeg) << "the hand turned the glass about the vertical";
+  const Eigen::Vector3d end = r.recording.frames.back().objects.at(glass).translation();
+  EXPECT_NEAR(end.x(), 0.05, 0.02) << "20 cm from x = -0.15";
+  EXPECT_NEAR(end.y(), 0.75, 1e-3) << "on the table";
+}
+
 TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
   // The handle sticks out 10 cm over the front edge and sags below the
   // bench's top there: the head and the handle over the bench land on it.
