@@ -351,9 +351,16 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   };
   // On the way nothing is touched; at the end of the approach the hand may
   // rest on the support.
-  auto clear_on_way = [&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, false); };
-  const SegmentCheck on_way{clear_on_way, w.levers, w.groups, w.max_step,
-                            [&](const Eigen::VectorXd& x) { return w.check.free_distance(posed(x), finger_values, false); }};
+  // A check of segments whose postures are clear as ClearanceCheck says
+  // (`resting`: on the support within half the tolerance), skipping ahead
+  // by the hand's free distance.
+  auto segment_check = [&](bool resting) {
+    std::function<double(const Eigen::VectorXd&)> free = [&, resting](const Eigen::VectorXd& x) {
+      return w.check.free_distance(posed(x), finger_values, resting);
+    };
+    return SegmentCheck{[free](const Eigen::VectorXd& x) { return free(x) >= 0.0; }, w.levers, w.groups, w.max_step, free};
+  };
+  const SegmentCheck on_way = segment_check(false);
 
   // The approach from a pre-grasp posture: IK along the straight line,
   // tracked from it, the fingers going from wide to the pre-shape; empty
@@ -362,9 +369,7 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // approach, within half the tolerance (ClearanceCheck::blocker): a hand
   // coming in along the counter to a mug's handle slides its little finger
   // on it, as a person's does.
-  const SegmentCheck resting{[&](const Eigen::VectorXd& x) { return w.check.clear(posed(x), finger_values, true); },
-                             w.levers, w.groups, w.max_step,
-                             [&](const Eigen::VectorXd& x) { return w.check.free_distance(posed(x), finger_values, true); }};
+  const SegmentCheck resting = segment_check(true);
   auto approach_from = [&](const Eigen::VectorXd& q_pre) {
     std::vector<Eigen::VectorXd> approach{full(q_pre, w.wide)};
     IkOptions track;
