@@ -20,6 +20,7 @@ add_library(prehend_engine
   src/ik_result.cpp
   src/arm_ik.cpp
   src/finger_ik.cpp
+  src/leg_ik.cpp
   src/primitive.cpp
   src/mesh_import.cpp
   src/primitive_fit.cpp

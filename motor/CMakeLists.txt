@@ -3,6 +3,7 @@ add_library(prehend_motor
   src/motor_program.cpp
   src/motor_control.cpp
   src/programs.cpp
+  src/step_program.cpp
   src/joint_path.cpp
   src/finger_closing.cpp
 )

@@ -2,9 +2,15 @@
 
 namespace prehend {
 
-MotorControl::MotorControl(const Body& body) : merge_(body) {
+MotorControl::MotorControl(const Body& body) : merge_(body), body_(body) {
   requests_.reserve(256);
   scratch_.reserve(256);
+  for (int k = 0; k < 2; ++k) {
+    const char side = k == 0 ? 'r' : 'l';
+    const std::string s(1, side);
+    if (body.find_joint(s + "_hip") && body.find_joint(s + "_knee") && body.find_joint(s + "_talocrural"))
+      legs_[k].emplace(body, side);
+  }
 }
 
 ProgramId MotorControl::start(std::unique_ptr<MotorProgram> program, const MotorContext& ctx) {
@@ -41,6 +47,23 @@ void MotorControl::compute(const MotorContext& ctx, Eigen::Ref<Eigen::VectorXd> 
       requests_.push_back({dofs[k], scratch_[k], p->priority(), slots_[i].start_order, static_cast<int>(i)});
   }
   merge_.merge(requests_, q);
+}
+
+void MotorControl::stand(const MotorContext& ctx, BodyState& state) {
+  if (!placed_) {
+    placement_.world_from_body = ctx.state.world_from_body;
+    for (int k = 0; k < 2; ++k)
+      if (legs_[k]) placement_.ankles[k] = legs_[k]->ankle(ctx.state);
+    placed_ = true;
+  }
+  for (Slot& s : slots_)
+    if (s.program && s.program->running() && s.program->place(ctx, placement_)) stepped_ = true;
+  if (!stepped_) return;
+  state.world_from_body = placement_.world_from_body;
+  forward_kinematics(body_, state);
+  for (int k = 0; k < 2; ++k)
+    if (legs_[k]) legs_[k]->solve(state, placement_.ankles[k]);
+  forward_kinematics(body_, state);
 }
 
 void MotorControl::sense(const MotorContext& ctx) {

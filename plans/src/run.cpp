@@ -268,8 +268,10 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
     // 1-2. The plan starts what is due; behaviours update and start or stop programs.
     executor.tick(executor.root(), ctx);
     lap(result.profile.plan, t0);
-    // 3. Motor control: every running program's targets, merged by priority, constrained.
+    // 3. Motor control: every running program's targets, merged by priority, constrained;
+    // where the body stands, and the legs onto its feet.
     motor.compute(ctx.motor(), state.q);
+    motor.stand(ctx.motor(), state);
     lap(result.profile.motor, t0);
     // 4. Kinematics: world transforms; sensors and held objects follow their segments.
     forward_kinematics(body, state);

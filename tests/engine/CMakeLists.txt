@@ -6,6 +6,7 @@ add_executable(engine_tests
   body_mesh_test.cpp
   arm_ik_test.cpp
   finger_ik_test.cpp
+  leg_ik_test.cpp
   collision_world_test.cpp
   recording_test.cpp
   render_test.cpp

@@ -7,10 +7,13 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "prehend/motor/dof_merge.h"
+#include "prehend/engine/leg_ik.h"
 #include "prehend/motor/motor_program.h"
 
 namespace prehend {
@@ -32,6 +35,16 @@ class MotorControl {
   /// Every running program writes its targets; the merged, constrained pose
   /// is written to q. DOFs no program claims keep their value.
   void compute(const MotorContext& ctx, Eigen::Ref<Eigen::VectorXd> q);
+  /// After compute(): where the body stands and the legs that keep its feet
+  /// where they are. Until a program first moves the body (a step) the
+  /// feet stand where they started and the hip hinge's coupling keeps them
+  /// there (anthropometry.cpp), so nothing is solved; from then on the
+  /// running program's placement, or the last one, is applied to `state`
+  /// and each leg solved onto its ankle's place (LegIk). Updates state's
+  /// transforms.
+  void stand(const MotorContext& ctx, BodyState& state);
+  /// Where the feet stand now (valid after the first stand()).
+  const BodyPlacement& placement() const { return placement_; }
   /// After the collision pass: running programs sense their contacts.
   void sense(const MotorContext& ctx);
 
@@ -47,6 +60,11 @@ class MotorControl {
   std::vector<Slot> slots_;  // index = ProgramId; empty slot when released
   std::uint64_t next_order_ = 0;
   DofMerge merge_;
+  const Body& body_;
+  std::array<std::optional<LegIk>, 2> legs_;  // right, left; none for a body without legs
+  BodyPlacement placement_;
+  bool placed_ = false;   // placement_ holds the start's
+  bool stepped_ = false;  // a program has moved the body
   std::vector<DofRequest> requests_;
   std::vector<double> scratch_;
 };

@@ -9,9 +9,12 @@
 // calling finish() or stop_with(). MotorControl stops it from outside with
 // halt().
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "prehend/engine/body.h"
 #include "prehend/engine/collision_world.h"
@@ -30,6 +33,14 @@ struct MotorContext {
   const CollisionWorld& world;
   double time;  ///< s, simulation time at the start of this tick
   double dt;    ///< s
+};
+
+/// Where the body stands and where its ankles are to be (world, m): the
+/// feet, planted or swinging, that the legs are solved to each tick
+/// (MotorControl::stand). Ankles: right, then left.
+struct BodyPlacement {
+  Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();
+  std::array<Eigen::Vector3d, 2> ankles{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 class MotorProgram {
@@ -51,6 +62,10 @@ class MotorProgram {
   /// Write the wanted value of each claimed DOF, in dofs() order (targets
   /// starts as the current values).
   virtual void update(const MotorContext& ctx, std::span<double> targets) = 0;
+  /// After update(), for a program that moves the whole body (a step):
+  /// where it stands and its feet are at the end of this tick. Returns
+  /// whether it moved them; others leave `placement` as it is.
+  virtual bool place(const MotorContext&, BodyPlacement&) { return false; }
   /// After the collision pass of this tick.
   virtual void sense(const MotorContext&) {}
   /// Stopped from outside (by its behaviour or the motor control).
