@@ -23,6 +23,7 @@ add_library(prehend_behaviors
   src/box_faces.cpp
   src/reach.cpp
   src/reach_planner.cpp
+  src/step_planner.cpp
   src/motion_planner.cpp
   src/grasp.cpp
   src/posture.cpp

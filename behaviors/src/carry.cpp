@@ -8,6 +8,7 @@
 
 #include "prehend/behaviors/dichotomy.h"
 #include "hand_support.h"
+#include "step_planner.h"
 #include "motion_planner.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/engine/arm_ik.h"
@@ -561,6 +562,19 @@ void RetractBehavior::on_start(BehaviorContext& ctx) {
   move_ = run(ctx, std::make_unique<JointPathProgram>("retract", dofs, std::move(back_path), p_.duration));
 }
 
-void RetractBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, move_, OutcomeKind::Collides); }
+// With the hand back at rest, a body that stepped towards what it took
+// steps back to where it stood.
+void RetractBehavior::on_update(BehaviorContext& ctx) {
+  if (step_back_ < 0) {
+    const MotorProgram* move = ctx.actor.motor->program(move_);
+    Eigen::Vector3d back = ctx.actor.motor->home().translation() - ctx.actor.state->world_from_body.translation();
+    back.y() = 0.0;
+    if (move && move->status() == ProgramStatus::ReachedGoal && ctx.actor.motor->moved() && back.norm() > 1e-3) {
+      step_back_ = run(ctx, detail::steps_by(ctx.actor, back, p_.side, "step back"));
+      return;
+    }
+  }
+  end_with(ctx, step_back_ >= 0 ? step_back_ : move_, OutcomeKind::Collides);
+}
 
 }  // namespace prehend

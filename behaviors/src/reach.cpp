@@ -1,5 +1,6 @@
 #include "hand_support.h"
 #include "reach_planner.h"
+#include "step_planner.h"
 #include "prehend/behaviors/behaviors.h"
 #include "prehend/motor/programs.h"
 
@@ -16,26 +17,62 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
       return fail(ctx, OutcomeKind::CannotHold, why);
   Hand& hand = ctx.actor.hand(p_.side);
   const bool paired = ctx.actor.reach_lean.time == ctx.time;
-  const detail::ReachPlan plan =
-      detail::plan_reach(ctx, hand, *object, *part, type, p_.approach_distance,
-                         paired ? std::optional<double>(ctx.actor.reach_lean.lean) : std::nullopt);
+  const std::optional<double> lean = paired ? std::optional<double>(ctx.actor.reach_lean.lean) : std::nullopt;
+  // Beyond the arm and the spine's lean from where the actor stands, a
+  // step or two towards the part, the reach planned from where they end;
+  // only where no step helps, bending from the hips here (a person steps
+  // up to a high table rather than fold over it, and bends over a low one
+  // standing against it). Not for one hand of a two-handed take (both
+  // reaches plan from one stance).
+  const bool may_step = !paired && !p_.bimanual;
+  detail::ReachPlan plan =
+      detail::plan_reach(ctx, *ctx.actor.state, hand, *object, *part, type, p_.approach_distance, lean,
+                         may_step ? detail::TrunkUse::SpineAndTwist : detail::TrunkUse::All);
+  std::string detail;
+  if (!plan.found() && plan.unreached && may_step) {
+    detail::StepPlan step = detail::plan_step(ctx, hand, *object, *part, type, p_.approach_distance);
+    if (step.found()) {
+      detail = step.describe(ctx.actor.state->world_from_body) + ", then ";
+      step_ = run(ctx, detail::steps_by(ctx.actor, step.displacement, p_.side, "step towards " + p_.object));
+      plan = std::move(step.reach);
+    } else {
+      detail::ReachPlan bent = detail::plan_reach(ctx, *ctx.actor.state, hand, *object, *part, type,
+                                                  p_.approach_distance, lean, detail::TrunkUse::HipHinge);
+      if (!bent.found() && bent.unreached)
+        return fail(ctx, OutcomeKind::CannotReach, plan.failure + (step.failure.empty() ? "" : ", " + step.failure));
+      plan = std::move(bent);
+    }
+  }
   if (!plan.found())
     return fail(ctx, OutcomeKind::CannotReach,
                 plan.failure + (paired ? " (with the trunk leaning as the other hand's reach needs)" : ""));
   if (!paired) ctx.actor.reach_lean = {ctx.time, plan.lean};
   target_ = plan.target;
-  set_detail(plan.describe());
-
-  // The arm, the trunk and the fingers along the planned path: the fingers
-  // open wider than the part on the way and take the type's pre-shape on
-  // the approach (reach_planner.h).
-  reach_ = run(ctx, std::make_unique<JointPathProgram>("reach " + p_.object, plan.dofs, plan.trajectory, p_.duration,
-                                                       priority::kMove));
+  set_detail(detail + plan.describe());
+  path_dofs_ = std::move(plan.dofs);
+  path_ = std::move(plan.trajectory);
   hand.thumb_variant = plan.thumb_variant;
   hand.palm_gap = type.palm_clearance + target_.standoff;
+  if (step_ < 0) start_reach(ctx);
 }
 
-void ReachBehavior::on_update(BehaviorContext& ctx) { end_with(ctx, reach_, OutcomeKind::CannotReach); }
+// The arm, the trunk and the fingers along the planned path: the fingers
+// open wider than the part on the way and take the type's pre-shape on the
+// approach (reach_planner.h).
+void ReachBehavior::start_reach(BehaviorContext& ctx) {
+  reach_ = run(ctx, std::make_unique<JointPathProgram>("reach " + p_.object, path_dofs_, std::move(path_), p_.duration,
+                                                       priority::kMove));
+}
+
+void ReachBehavior::on_update(BehaviorContext& ctx) {
+  if (reach_ < 0) {
+    const MotorProgram* step = ctx.actor.motor->program(step_);
+    if (step->status() == ProgramStatus::Stopped) return fail(ctx, OutcomeKind::CannotReach, step->reason());
+    if (step->status() == ProgramStatus::ReachedGoal) start_reach(ctx);
+    return;
+  }
+  end_with(ctx, reach_, OutcomeKind::CannotReach);
+}
 
 void WaitBehavior::on_update(BehaviorContext& ctx) {
   if (ctx.time + ctx.dt >= start_time() + duration_ - 1e-9) succeed(ctx);

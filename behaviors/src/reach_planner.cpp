@@ -37,8 +37,8 @@ constexpr int kStraightClosingSteps = 12;  // steps of the straight one
 // the table), paper 001 §4.3: a collision-free grasp position.
 class ClearanceCheck {
  public:
-  ClearanceCheck(BehaviorContext& ctx, const Hand& hand, ObjectId target)
-      : ctx_(ctx), hand_(hand), target_(target), scratch_(*ctx.actor.state), sensors_(ctx.actor.sensors(hand)),
+  ClearanceCheck(BehaviorContext& ctx, const BodyState& from, const Hand& hand, ObjectId target)
+      : ctx_(ctx), hand_(hand), target_(target), scratch_(from), sensors_(ctx.actor.sensors(hand)),
         fingers_(detail::finger_dofs(hand)) {}
 
   /// `resting`: the hand may touch a support within the tolerance (at the
@@ -554,12 +554,13 @@ std::string ReachPlan::describe() const {
   return d;
 }
 
-ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance, std::optional<double> only_lean) {
+ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
+                     const GraspPart& part, const GraspType& type, double approach_distance,
+                     std::optional<double> only_lean, TrunkUse trunk) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
-  const BodyState& now = *ctx.actor.state;
+  const BodyState& now = from;
   // The type's postures, then its other thumb placements; each also with the
   // pre-shape opened half and all the way to wide, for parts thinner than the
   // pre-shape expects (a hammer's handle), paper 001 §4.3: the hand opens
@@ -577,7 +578,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
   std::vector<double> current;
   const std::vector<DofId> finger_dofs = detail::finger_dofs(hand);
   for (DofId d : finger_dofs) current.push_back(now.q[d]);
-  ClearanceCheck check(ctx, hand, ctx.world.object_id(object.name));
+  ClearanceCheck check(ctx, now, hand, ctx.world.object_id(object.name));
   const bool flat_pinch = type.reference == GraspReference::Pinch && lower_than_fingertips(body, side, object, part);
   check.slide_on_supports(fingertips_slide(body, side, object, part, type));
   check.start_at(now.q, current);
@@ -731,13 +732,27 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     Leans leans;
     int round;
   };
-  std::vector<Search> searches{{Leans::Spine, 0}, {Leans::Spine, 1}};
-  if (kUntwisted < kLeanCount) searches.insert(searches.end(), {{Leans::Twisted, 0}, {Leans::Twisted, 1}});
-  if (kSpineLeans < kUntwisted) searches.insert(searches.end(), {{Leans::Hinge, 0}, {Leans::Hinge, 1}});
+  std::vector<Search> searches;
+  if (trunk != TrunkUse::HipHinge) {
+    searches = {{Leans::Spine, 0}, {Leans::Spine, 1}};
+    if (kUntwisted < kLeanCount) searches.insert(searches.end(), {{Leans::Twisted, 0}, {Leans::Twisted, 1}});
+  }
+  if (trunk != TrunkUse::SpineAndTwist && kSpineLeans < kUntwisted)
+    searches.insert(searches.end(), {{Leans::Hinge, 0}, {Leans::Hinge, 1}});
+  if (searches.empty()) {
+    plan.failure = "no trunk lean to plan with";
+    plan.unreached = true;
+    return plan;
+  }
   std::array<int, 5> reported{};
   // Whether the spine's leans got the arm to any pose: then neither
   // turning nor bending from the hips is what is missing.
   std::optional<bool> spine_reached;
+  if (trunk == TrunkUse::HipHinge) spine_reached = false;  // the caller tried them
+  if (searches.front().leans == Leans::Hinge) {
+    first_lean = kSpineLeans;
+    end_lean = kUntwisted;
+  }
   for (const Search& search : searches) {
   if (!path.empty()) break;
   const int round = search.round;
@@ -963,6 +978,7 @@ ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& 
     best_reason = buf;
   }
 
+  plan.unreached = path.empty() && reachable == 0;
   plan.path = std::move(path);
   plan.failure = best_reason;
   return plan;

@@ -28,14 +28,21 @@ struct ReachPlan {
   int thumb_variant = 0;
   double opening = 0.0;  ///< how far the pre-shape is opened towards the wide posture (0..1)
   std::string failure;  ///< why there is no plan
+  bool unreached = false;  ///< no plan because the arm reached no candidate pose at all
 
   bool found() const { return !path.empty(); }
   std::string describe() const;
 };
 
+/// Which trunk leans a plan may use: the spine's (and, for a part across
+/// the body, turned towards it), then bending from the hips.
+enum class TrunkUse { SpineAndTwist, HipHinge, All };
+
+/// From posture `from` (the actor's now, or where a step would put it).
 /// `only_lean` (deg): plan with that trunk lean alone (the other hand's
 /// reach, started in the same tick, chose it).
-ReachPlan plan_reach(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                     const GraspType& type, double approach_distance, std::optional<double> only_lean = std::nullopt);
+ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
+                     const GraspPart& part, const GraspType& type, double approach_distance,
+                     std::optional<double> only_lean = std::nullopt, TrunkUse trunk = TrunkUse::All);
 
 }  // namespace prehend::detail

@@ -410,6 +410,13 @@ Eigen::Isometry3d CollisionWorld::object_pose(ObjectId id) const {
   return eig(impl_->objects.at(id)->exact.getWorldTransform());
 }
 
+Eigen::AlignedBox3d CollisionWorld::object_bounds(ObjectId id) const {
+  const Impl::Body& b = *impl_->objects.at(id);
+  const btVector3 margin(kBoundsMargin, kBoundsMargin, kBoundsMargin);
+  const btVector3 lo = b.lo + margin, hi = b.hi - margin;
+  return {Eigen::Vector3d(lo.x(), lo.y(), lo.z()), Eigen::Vector3d(hi.x(), hi.y(), hi.z())};
+}
+
 SensorId CollisionWorld::add_sensors(int human, std::span<const SensorDef> defs) {
   const SensorId first = sensor_count();
   for (const SensorDef& def : defs) {

@@ -54,6 +54,7 @@ void MotorControl::stand(const MotorContext& ctx, BodyState& state) {
     placement_.world_from_body = ctx.state.world_from_body;
     for (int k = 0; k < 2; ++k)
       if (legs_[k]) placement_.ankles[k] = legs_[k]->ankle(ctx.state);
+    home_ = placement_.world_from_body;
     placed_ = true;
   }
   for (Slot& s : slots_)

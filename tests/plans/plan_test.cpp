@@ -456,6 +456,45 @@ TEST(Plans, AGlassCarriedAcrossTheBodyStaysUprightWhileTheHandTurns) {
   EXPECT_NEAR(end.y(), 0.75, 1e-3) << "on the table";
 }
 
+TEST(Plans, AGlassBeyondTheArmIsTakenAfterTwoStepsAndTheRetractStepsBack) {
+  // A glass 1.10 m to the right on a long counter: two steps to the right,
+  // the feet set down and never sliding; after the place and the retract,
+  // two steps back to where he stood.
+  const auto [plan, r] = run_on_scenario_scene("long_counter_step.xml", "<take object=\"glass\"/><place/><retract/>");
+  ASSERT_TRUE(r.success);
+  EXPECT_NE(r.behaviors.at(0).detail.find("2 steps"), std::string::npos) << r.behaviors.at(0).detail;
+  const Body& body = r.body;
+  BodyState s(body);
+  std::vector<std::array<Eigen::Vector3d, 2>> ankles;
+  double farthest = 0.0;
+  const Eigen::Vector3d home = r.recording.frames.front().world_from_body.translation();
+  for (const RecordedFrame& f : r.recording.frames) {
+    s.q = f.q;
+    s.world_from_body = f.world_from_body;
+    forward_kinematics(body, s);
+    ankles.push_back({s.world_from_joint[body.joint("r_talocrural")].translation(),
+                      s.world_from_joint[body.joint("l_talocrural")].translation()});
+    farthest = std::max(farthest, (f.world_from_body.translation() - home).norm());
+  }
+  EXPECT_GT(farthest, 0.3) << "stepped towards the glass";
+  EXPECT_LT((r.recording.frames.back().world_from_body.translation() - home).norm(), 1e-9) << "and back";
+  // A foot on the floor does not move: from one tick to the next, a foot at
+  // the floor's height (its start's) either stays put or is leaving it.
+  const double floor_y = ankles.front()[0].y();
+  int lifts = 0;
+  for (std::size_t i = 1; i < ankles.size(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_GT(ankles[i][k].y(), floor_y - 1e-9) << "a foot below the floor at frame " << i;
+      const bool down_before = ankles[i - 1][k].y() < floor_y + 1e-9, down_now = ankles[i][k].y() < floor_y + 1e-9;
+      if (down_before && down_now) {
+        EXPECT_LT((ankles[i][k] - ankles[i - 1][k]).norm(), 1e-9) << "slid at frame " << i;
+      }
+      lifts += down_before && !down_now;
+    }
+  EXPECT_EQ(lifts, 8) << "each foot lifted twice going there and twice coming back";
+}
+
+
 TEST(Plans, AHammerOverTheBenchsEdgeIsSetDownOnTheBenchNotOnItsOverhang) {
   // The handle sticks out 10 cm over the front edge and sags below the
   // bench's top there: the head and the handle over the bench land on it.

@@ -38,9 +38,13 @@ class ReachBehavior : public Behavior {
  private:
   void on_start(BehaviorContext& ctx) override;
   void on_update(BehaviorContext& ctx) override;
+  void start_reach(BehaviorContext& ctx);
   Params p_;
   GraspTarget target_;
+  ProgramId step_ = -1;   // the steps towards the part, when it is out of reach from where the actor stands
   ProgramId reach_ = -1;
+  std::vector<DofId> path_dofs_;  // the reach's, planned from where it starts
+  JointPath path_;
 };
 
 /// Closes the grasp type's fingers along their paths until they touch; on
@@ -172,6 +176,7 @@ class RetractBehavior : public Behavior {
                       const Eigen::VectorXd& withdrawn);
   Params p_;
   ProgramId move_ = -1;
+  ProgramId step_back_ = -1;  // to where the actor stood at the start, after a reach stepped away
 };
 
 class WaitBehavior : public Behavior {

@@ -78,6 +78,8 @@ class CollisionWorld {
   ObjectId object_id(std::string_view name) const;  ///< throws InputError when unknown
   const std::string& object_name(ObjectId id) const;
   Eigen::Isometry3d object_pose(ObjectId id) const;
+  /// The object's axis-aligned bounding box where it is now (world, m).
+  Eigen::AlignedBox3d object_bounds(ObjectId id) const;
 
   /// Adds sensors that belong to `human` (an index of the caller's choosing).
   /// Returns the id of the first one; ids are consecutive.

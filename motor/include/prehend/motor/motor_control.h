@@ -45,6 +45,10 @@ class MotorControl {
   void stand(const MotorContext& ctx, BodyState& state);
   /// Where the feet stand now (valid after the first stand()).
   const BodyPlacement& placement() const { return placement_; }
+  /// Whether a program has moved the body since the start, and where it
+  /// stood then (valid after the first stand()).
+  bool moved() const { return stepped_; }
+  const Eigen::Isometry3d& home() const { return home_; }
   /// After the collision pass: running programs sense their contacts.
   void sense(const MotorContext& ctx);
 
@@ -63,6 +67,7 @@ class MotorControl {
   const Body& body_;
   std::array<std::optional<LegIk>, 2> legs_;  // right, left; none for a body without legs
   BodyPlacement placement_;
+  Eigen::Isometry3d home_ = Eigen::Isometry3d::Identity();
   bool placed_ = false;   // placement_ holds the start's
   bool stepped_ = false;  // a program has moved the body
   std::vector<DofRequest> requests_;
