@@ -13,10 +13,10 @@ namespace prehend::detail {
 
 namespace {
 
-// Step lengths, as shares of the stature: a step that closes up (the
-// other foot set beside the first) is shorter than a walking stride (about
-// 0.4 of the stature, Dean 1965; Winter 2009 §2): a quarter forward or
-// back, a fifth sideways.
+// Step lengths, as shares of the stature. A walking step is about 0.41 to
+// 0.45 of it (the usual rule of gait texts and pedometers); a step that
+// closes up (the other foot set beside the first) is shorter: this model
+// takes a quarter forward or back, a fifth sideways (docs/motion.md).
 constexpr double kForwardStep = 0.25;
 constexpr double kSidewaysStep = 0.20;
 constexpr int kMaxSteps = 2;  // "a step or two" (docs/motion.md)

@@ -29,7 +29,12 @@ btScalar contact_threshold(const btCollisionShape& shape);
 
 /// The deepest point where `sphere`, centred at `centre` (world), touches
 /// or overlaps `mesh` placed at `world_from_mesh`; false when it does not
-/// (distance > 0). Triangles count from either side, as in Bullet.
+/// (distance > 0). Triangles count from either side, as in Bullet: a sphere
+/// across the surface is as deep as it overlaps it. A sphere wholly inside a
+/// closed mesh (no triangle within its radius) is in contact too, as deep as
+/// its radius plus its centre's distance to the nearest surface: deeper than
+/// any overlap, so a planner never takes a fingertip sunk into a thick table
+/// top for one clear of it.
 /// `threshold`: the smaller of the two shapes' contact_threshold().
 bool deepest_sphere_mesh_contact(const btBvhTriangleMeshShape& mesh, const btTransform& world_from_mesh,
                                  const btSphereShape& sphere, const btVector3& centre, btScalar threshold,

@@ -230,7 +230,7 @@ TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
   ProbeNearTurnedCylinder f(20261212);
   const double r = f.r;
   std::vector<SensorContact> queried;
-  int touching = 0;
+  int touching = 0, embedded = 0;
   for (int k = 0; k < 400; ++k) {
     // Centres in a shell around the surface, from inside the wall to 1 cm out.
     const Vector3d local = f.place_at_random(0.07, 0.024, 0.044);
@@ -239,21 +239,34 @@ TEST(SensorContactStates, MeshAnswersAreTheNearestPointOfAnyTriangle) {
     f.world.query(std::span(&f.id, 1), f.probe.state, queried);
     const auto [at, nearest] = f.nearest(local);
     if (std::abs(nearest - r) < 1e-9) continue;  // grazing: either answer is right
-    const bool expected = nearest < r;
+    // Inside the 48-sided prism (between its inscribed and circumscribed
+    // circles the side is ambiguous here: left out).
+    const double rho = std::hypot(local.x(), local.z());
+    if (std::abs(local.y()) < 0.06 && rho > 0.035 * std::cos(EIGEN_PI / 48) && rho < 0.035) continue;
+    const bool inside = std::abs(local.y()) < 0.06 && rho < 0.035;
+    // Across the surface (from either side) it is as deep as it overlaps;
+    // wholly inside, it touches no triangle and is deeper than any overlap.
+    const bool wholly_inside = inside && nearest > r;
+    const bool expected = nearest < r || wholly_inside;
     ASSERT_EQ(f.world.contacts().size(), expected ? 1u : 0u) << "centre " << local.transpose() << ", nearest " << nearest;
     ASSERT_EQ(queried.size(), expected ? 1u : 0u);
     if (!expected) continue;
     ++touching;
+    embedded += wholly_inside;
+    const double depth = wholly_inside ? r + nearest : r - nearest;
     for (const SensorContact& c : {f.world.contacts()[0], queried[0]}) {
-      EXPECT_NEAR(c.depth, r - nearest, 1e-9);
+      EXPECT_NEAR(c.depth, depth, 1e-9);
       EXPECT_LT((c.point - f.pose * at).norm(), 1e-9);
-      EXPECT_EQ(c.state, r - nearest > f.s.tolerance ? ContactState::Collide : ContactState::Contact);
+      EXPECT_EQ(c.state, depth > f.s.tolerance ? ContactState::Collide : ContactState::Contact);
       if (nearest > 1e-6) {
-        EXPECT_GT(c.normal.dot((f.pose * at - f.pose * local).normalized()), 1 - 1e-9);
+        const Vector3d into =
+            wholly_inside ? Vector3d(f.pose * local - f.pose * at) : Vector3d(f.pose * at - f.pose * local);
+        EXPECT_GT(c.normal.dot(into.normalized()), 1 - 1e-9);
       }
     }
   }
   EXPECT_GT(touching, 100);  // the shell is mostly within reach of the wall
+  EXPECT_GT(embedded, 20);   // and a part of it is deep inside
 }
 
 // clearance() is a lower bound on how far a sensor's surface is from the
