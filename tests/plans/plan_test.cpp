@@ -309,7 +309,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
                          ::testing::Values("take_glass.xml", "move_glass.xml", "pinch_pen.xml", "take_ball.xml",
                                            "take_bottle.xml", "take_hammer.xml", "take_mug.xml", "carry_box.xml",
                                            "press_button.xml", "take_glass_clutter.xml", "take_flashlight.xml",
-                                           "mug_then_glass.xml", "take_coin.xml"));
+                                           "mug_then_glass.xml", "take_coin.xml", "take_glass_step.xml"));
 
 // A coin and a key lying flat on the desk, lower than a fingertip is thick:
 // thumb and index come down beside them onto the desk and slide onto the
