@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -72,6 +73,52 @@ int step_count(double stature, const Eigen::Vector3d& displacement, const Eigen:
 }
 
 }  // namespace
+
+std::string steps_blocked(BehaviorContext& ctx, StepProgram& steps) {
+  const Body& body = *ctx.actor.body;
+  const BodyState& now = *ctx.actor.state;
+  steps.start(ctx.motor());
+  std::vector<SensorId> sensors = ctx.actor.sensors(ctx.actor.right);
+  for (SensorId s : ctx.actor.sensors(ctx.actor.left)) sensors.push_back(s);
+  std::vector<ObjectId> held;
+  for (const Hand* h : {&ctx.actor.right, &ctx.actor.left})
+    if (h->held) held.push_back(*h->held);
+  const double allowed = 0.5 * ctx.world.tolerance();
+  // The deepest a sensor (or held object) touches each object at the start.
+  std::map<std::pair<int, ObjectId>, double> at_start;
+  std::vector<SensorContact> contacts;
+  std::vector<ObjectContact> held_contacts;
+  auto touches = [&](const BodyState& s, bool start) -> std::string {
+    ctx.world.query(sensors, s, contacts);
+    for (const SensorContact& c : contacts) {
+      if (std::find(held.begin(), held.end(), c.object) != held.end()) continue;  // what a hand holds moves with it
+      double& most = at_start.try_emplace({c.sensor, c.object}, 0.0).first->second;
+      if (start) most = std::max(most, c.depth);
+      else if (c.depth > std::max(allowed, most + 1e-4))
+        return "the " + ctx.world.sensor(c.sensor).name + " sensor into '" + ctx.world.object_name(c.object) + "'";
+    }
+    for (ObjectId h : held) {
+      ctx.world.query_held(h, s, held_contacts);
+      for (const ObjectContact& c : held_contacts) {
+        double& most = at_start.try_emplace({-1 - h, c.other}, 0.0).first->second;
+        if (start) most = std::max(most, c.depth);
+        else if (c.depth > std::max(allowed, most + 1e-4))
+          return "held '" + ctx.world.object_name(h) + "' into '" + ctx.world.object_name(c.other) + "'";
+      }
+    }
+    return {};
+  };
+  touches(now, true);
+  const double travel = (steps.at(steps.duration()).world_from_body.translation() - now.world_from_body.translation()).norm();
+  const int samples = std::max(2, static_cast<int>(std::ceil(travel / 0.01)) + 1);
+  BodyState s = now;
+  for (int k = 1; k <= samples; ++k) {
+    s.world_from_body = steps.at(steps.duration() * k / samples).world_from_body;
+    forward_kinematics(body, s);
+    if (std::string what = touches(s, false); !what.empty()) return what;
+  }
+  return {};
+}
 
 std::string StepPlan::describe(const Eigen::Isometry3d& world_from_body) const {
   const Eigen::Vector3d d = world_from_body.linear().transpose() * displacement;  // +X left, +Z forward
@@ -199,6 +246,12 @@ StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& ob
   const double stature = body.measurements().stature;
   for (std::size_t s = 0; s < stances.stances.size() && s < static_cast<std::size_t>(kMaxPlanned); ++s) {
     const Eigen::Vector3d& displacement = stances.stances[s].displacement;
+    const std::unique_ptr<StepProgram> steps = steps_by(ctx.actor, displacement, hand.side, "");
+    if (const std::string what = steps_blocked(ctx, *steps); !what.empty()) {
+      const StepPlan tried{displacement, step_count(stature, displacement, now.world_from_body), {}, {}};
+      plan.failure = "and " + tried.describe(now.world_from_body) + " would take " + what;
+      continue;
+    }
     BodyState stepped = now;
     stepped.world_from_body.translation() += displacement;
     forward_kinematics(body, stepped);

@@ -45,6 +45,13 @@ StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObje
 StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
                    const GraspType& type, double approach_distance);
 
+/// What `steps` (not started) would drive a hand or a held object into, as
+/// "held 'glass' into 'bottle'": both hands' sensors and what they hold, at
+/// every centimetre of the pelvis's travel (with its dip), may touch nothing
+/// deeper than half the tolerance, or than they touched it at the start.
+/// Empty when nothing. Starts `steps` from the actor's posture now.
+std::string steps_blocked(BehaviorContext& ctx, StepProgram& steps);
+
 /// The steps that move the actor by `displacement` (world, horizontal):
 /// as few as its stature allows, the foot on the side it goes leading (or
 /// `lead` going forward or back), kStepTime each.

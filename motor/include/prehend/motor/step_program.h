@@ -33,11 +33,12 @@ class StepProgram : public MotorProgram {
 
   /// How far the pelvis dips at the middle of each step (m; after start()).
   double dip() const { return dip_; }
+  /// Where the body stands and its feet are `t` s after the start (after
+  /// start(); a planner looks along the steps with it).
+  BodyPlacement at(double t) const;
   double duration() const { return steps_ * step_time_; }
 
  private:
-  BodyPlacement at(double t) const;  // t: s since the start
-
   Eigen::Vector3d displacement_;  // horizontal
   Eigen::Vector3d step_;          // one step's
   int steps_;
