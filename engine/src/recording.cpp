@@ -75,6 +75,18 @@ Eigen::Vector3d zxy_angles(const Eigen::Matrix3d& r) {
   return {z, x, y};
 }
 
+Eigen::Vector3d zxy_angles_near(const Eigen::Matrix3d& r, const Eigen::Vector3d& previous) {
+  constexpr double kPi = 3.14159265358979323846;
+  const Eigen::Vector3d a = zxy_angles(r);
+  const Eigen::Vector3d b(a[0] + kPi, kPi - a[1], a[2] + kPi);
+  auto near = [&](Eigen::Vector3d v) {
+    for (int k = 0; k < 3; ++k) v[k] -= 2.0 * kPi * std::round((v[k] - previous[k]) / (2.0 * kPi));
+    return v;
+  };
+  const Eigen::Vector3d na = near(a), nb = near(b);
+  return (nb - previous).squaredNorm() < (na - previous).squaredNorm() ? nb : na;
+}
+
 void write_bvh(const std::string& path, const Body& body, const Recording& recording, JointNaming naming) {
   std::string out = "HIERARCHY\n";
   // Children of each joint, in depth-first order.
@@ -111,19 +123,22 @@ void write_bvh(const std::string& path, const Body& body, const Recording& recor
   joint(0, 0);
   out += "MOTION\nFrames: " + std::to_string(recording.frames.size()) + "\n";
   append(out, "Frame Time: %.9f\n", recording.frame_time);  // 9 digits: 120 Hz stays 120.000000 Hz
+  // Each joint's angles (rad), kept near its last frame's.
+  std::vector<Eigen::Vector3d> angles(body.joint_count());
+  bool first = true;
   for (const RecordedFrame& f : recording.frames) {
     // The root carries where the body stands and its own rotation (the hip
     // hinge); every other joint its own rotation.
     const Eigen::Isometry3d root = f.world_from_body * parent_from_joint(body, 0, f.q.data() + body.first_dof(0));
     std::string line = vec(root.translation());
-    const Eigen::Vector3d a = zxy_angles(root.linear()) * kRadToDeg;
-    line += ' ';
-    line += vec(a);
-    for (JointId j = 1; j < body.joint_count(); ++j) {
-      const Eigen::Matrix3d r = parent_from_joint(body, j, f.q.data() + body.first_dof(j)).linear();
+    for (JointId j = 0; j < body.joint_count(); ++j) {
+      const Eigen::Matrix3d r = j == 0 ? Eigen::Matrix3d(root.linear())
+                                       : parent_from_joint(body, j, f.q.data() + body.first_dof(j)).linear();
+      angles[j] = first ? zxy_angles(r) : zxy_angles_near(r, angles[j]);
       line += ' ';
-      line += vec(zxy_angles(r) * kRadToDeg);
+      line += vec(angles[j] * kRadToDeg);
     }
+    first = false;
     out += line;
     out += '\n';
   }

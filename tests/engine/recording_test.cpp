@@ -10,7 +10,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <numbers>
 #include <set>
 #include <random>
 #include <sstream>
@@ -53,6 +55,65 @@ TEST(ZxyAngles, RebuildTheRotation) {
                                      .toRotationMatrix();
     EXPECT_LT((back - r).norm(), 1e-9);
   }
+}
+
+TEST(ZxyAngles, NearTheLastOnesTheyFollowASmoothTurnWithoutJumps) {
+  // A rotation turning smoothly through x = ±90° (where the principal
+  // angles flip by 180°) and round more than a full turn.
+  Eigen::Vector3d last = zxy_angles(Eigen::Matrix3d::Identity());
+  int flips = 0;
+  Eigen::Vector3d principal_last = last;
+  for (int i = 1; i <= 400; ++i) {
+    const double t = i / 400.0;
+    const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.3 * t, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(7.0 * t, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(-0.5 * t, Eigen::Vector3d::UnitY()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d a = zxy_angles_near(r, last);
+    const Eigen::Matrix3d back = (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitX()) *
+                                  Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitY()))
+                                     .toRotationMatrix();
+    EXPECT_LT((back - r).norm(), 1e-9) << i;
+    EXPECT_LT((a - last).cwiseAbs().maxCoeff(), 0.05) << "a jump at step " << i;  // the turn moves 0.0175 rad a step
+    const Eigen::Vector3d principal = zxy_angles(r);
+    flips += (principal - principal_last).cwiseAbs().maxCoeff() > 1.0;
+    principal_last = principal;
+    last = a;
+  }
+  EXPECT_EQ(flips, 2) << "the principal angles jump at x = 90 and 270 deg";
+  EXPECT_NEAR(last[1], 7.0, 1e-9) << "x went on past a full turn";
+}
+
+TEST(BvhExport, ChannelsOfAnElbowFlexingPastARightAngleAreContinuous) {
+  const Body body = make_body();
+  Recording rec;
+  rec.frame_time = 1.0 / 120.0;
+  for (int i = 0; i <= 120; ++i) {
+    RecordedFrame f;
+    f.time = i * rec.frame_time;
+    f.q = Eigen::VectorXd::Zero(body.dof_count());
+    f.q[body.dof("r_elbow.flexion")] = (140.0 * i / 120.0) * std::numbers::pi / 180.0;
+    rec.frames.push_back(f);
+  }
+  const fs::path path = fs::temp_directory_path() / "prehend_export_elbow.bvh";
+  write_bvh(path.string(), body, rec);
+  // The MOTION lines: every channel, frame by frame.
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("Frame Time", 0) != 0) {
+  }
+  std::vector<std::vector<double>> frames;
+  while (std::getline(in, line)) {
+    std::istringstream values(line);
+    frames.emplace_back(std::istream_iterator<double>(values), std::istream_iterator<double>());
+  }
+  ASSERT_EQ(frames.size(), rec.frames.size());
+  double worst = 0.0;
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    for (std::size_t c = 3; c < frames[k].size(); ++c) worst = std::max(worst, std::abs(frames[k][c] - frames[k - 1][c]));
+  EXPECT_LT(worst, 2.0) << "deg in a frame: the elbow turns 1.17 deg a frame";
+  fs::remove(path);
 }
 
 TEST(BvhExport, AssimpReadsBackEveryJointRotation) {

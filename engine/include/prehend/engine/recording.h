@@ -45,12 +45,21 @@ void write_tracks_csv(const std::string& path, const Body& body, const Recording
 /// animation.bvh: the whole skeleton (offsets in metres), every joint with
 /// three rotation channels in Z-X-Y order (Zrotation Xrotation Yrotation,
 /// degrees), the root also with its position. Leaf joints end in an End Site
-/// at their segment's end. Joints are named by `naming`.
+/// at their segment's end. Joints are named by `naming`. Each joint's angles
+/// are the ones nearest its last frame's (zxy_angles_near), the first
+/// frame's with x within ±90°.
 void write_bvh(const std::string& path, const Body& body, const Recording& recording,
                JointNaming naming = JointNaming::HAnim);
 
 /// Z-X-Y Euler angles (rad) with r = Rz(z) Rx(x) Ry(y), as BVH's channel order.
 Eigen::Vector3d zxy_angles(const Eigen::Matrix3d& r);
+/// The Z-X-Y angles of r nearest `previous` (rad): of the two triples that
+/// give r, (z, x, y) and (z + pi, pi - x, y + pi), each angle shifted by whole
+/// turns towards `previous`, the one that moves least. A joint turning
+/// smoothly gets channels that change smoothly, also where x passes ±90°
+/// (an elbow flexing past a right angle), as animation packages need to
+/// interpolate and filter them.
+Eigen::Vector3d zxy_angles_near(const Eigen::Matrix3d& r, const Eigen::Vector3d& previous);
 
 /// Writes `text` to path + ".tmp" and renames it, so a file is complete or absent.
 void write_file_atomically(const std::string& path, const std::string& text);
