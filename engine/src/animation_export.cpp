@@ -306,7 +306,14 @@ std::unique_ptr<aiScene> build_scene(const AnimationExport& w, KeyOptions option
     const double time = f.time * tick_rate;
     std::size_t t = 0;
     auto key = [&](Track& track, const Eigen::Isometry3d& local) {
-      const Eigen::Quaterniond q(local.linear());
+      // Sign-continuous: q and -q are one rotation, and a reader that
+      // interpolates the components (or filters them) needs the one nearer
+      // the last key.
+      Eigen::Quaterniond q(local.linear());
+      if (!track.rotation.empty()) {
+        const aiQuaternion& last = track.rotation.back().mValue;
+        if (q.w() * last.w + q.x() * last.x + q.y() * last.y + q.z() * last.z < 0.0) q.coeffs() = -q.coeffs();
+      }
       track.rotation.push_back(aiQuatKey(time, ai(q)));
       if (track.moves) track.position.push_back(aiVectorKey(time, ai(Eigen::Vector3d(local.translation()))));
     };

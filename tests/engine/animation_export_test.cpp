@@ -98,6 +98,7 @@ TEST(GlbExport, AssimpReadsBackSkeletonSkinAndEveryFrame) {
   EXPECT_NEAR(anim->mDuration / anim->mTicksPerSecond, fx.rec.frames.back().time, 1e-4);
   const auto channels = channels_of(anim);
   double worst = 0.0;
+  int sign_flips = 0;
   for (JointId j = 1; j < fx.body.joint_count(); ++j) {
     if (fx.body.joint_dof_count(j) == 0) continue;
     ASSERT_TRUE(channels.count(fx.body.joint_name(j))) << fx.body.joint_name(j);
@@ -108,9 +109,13 @@ TEST(GlbExport, AssimpReadsBackSkeletonSkinAndEveryFrame) {
       const Eigen::Quaterniond want(
           parent_from_joint(fx.body, j, fx.rec.frames[k].q.data() + fx.body.first_dof(j)).linear());
       worst = std::max(worst, quat(ch->mRotationKeys[k].mValue).angularDistance(want));
+      // Sign-continuous keys: each the nearer of q and -q to the last (the
+      // random poses here turn a joint by up to half a turn between frames).
+      if (k > 0) sign_flips += quat(ch->mRotationKeys[k].mValue).dot(quat(ch->mRotationKeys[k - 1].mValue)) < 0.0;
     }
   }
   EXPECT_LT(worst, 1e-5) << "largest rotation difference (rad): floats keep 1e-7";
+  EXPECT_EQ(sign_flips, 0);
   // The root carries where the body stands; the cup rises 1 cm a frame, the table stays.
   const double tps = anim->mTicksPerSecond;
   const aiNodeAnim* root = channels.at("humanoid_root");
