@@ -58,10 +58,10 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
 
 // The arm, the trunk and the fingers along the planned path: the fingers
 // open wider than the part on the way and take the type's pre-shape on the
-// approach (reach_planner.h).
+// approach (reach_planner.h); the hand slows down for longer than it sped up.
 void ReachBehavior::start_reach(BehaviorContext& ctx) {
   reach_ = run(ctx, std::make_unique<JointPathProgram>("reach " + p_.object, path_dofs_, std::move(path_), p_.duration,
-                                                       priority::kMove));
+                                                       priority::kMove, PathTiming::GraspApproach));
 }
 
 void ReachBehavior::on_update(BehaviorContext& ctx) {

@@ -393,6 +393,38 @@ std::optional<JointPath> plan_way(WayQuery& w) {
 
   // The whole path over a transport (waypoints over the arm and trunk):
   // the fingers open to wide by three quarters of it, the approach follows.
+  // The progress shared out by the wrist's own travel: each segment cut
+  // into pieces of about a centimetre of the hand's (the same straight
+  // segments, so the same checked postures), each piece as long as the
+  // wrist moves in the world with the trunk as it is there, or 3 cm per
+  // radian of the largest joint turn where that is more. The wrist's speed
+  // then follows the program's profile, its peak where the profile puts it
+  // (along a segment straight in joint space the hand moves unevenly).
+  BodyState timing_state = w.now;
+  const JointId wrist = w.ik.chain().joints.back();
+  auto time_by_hand_travel = [&](std::vector<Eigen::VectorXd>& waypoints, std::vector<double>& lengths) {
+    auto wrist_at = [&](const Eigen::VectorXd& x) {
+      timing_state.q = posed(x);
+      forward_kinematics(w.body, timing_state);
+      return Eigen::Vector3d(timing_state.world_from_joint[wrist].translation());
+    };
+    std::vector<Eigen::VectorXd> fine{waypoints.front()};
+    std::vector<double> fine_lengths;
+    Eigen::Vector3d last = wrist_at(waypoints.front());
+    for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+      const int pieces = std::clamp(static_cast<int>(std::ceil(lengths[k] / 0.01)), 1, 16);
+      for (int i = 1; i <= pieces; ++i) {
+        Eigen::VectorXd x = waypoints[k] + (double(i) / pieces) * (waypoints[k + 1] - waypoints[k]);
+        const Eigen::Vector3d at = wrist_at(x);
+        const double turn = (x.head(na + ns) - fine.back().head(na + ns)).cwiseAbs().maxCoeff();
+        fine_lengths.push_back(std::max((at - last).norm(), 0.03 * turn));
+        fine.push_back(std::move(x));
+        last = at;
+      }
+    }
+    waypoints = std::move(fine);
+    lengths = std::move(fine_lengths);
+  };
   // Each segment's length is the hand's travel (and a centimetre per radian
   // of turn), so that the progress moves the hand with a bell-shaped speed.
   const Eigen::Index nt = static_cast<Eigen::Index>(na + ns);
@@ -433,6 +465,7 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
       if (!on_way.clear(waypoints[k], waypoints[k + 1])) return false;
     for (std::size_t k = 1; k < approach.size(); ++k) waypoints.push_back(approach[k]);
+    time_by_hand_travel(waypoints, lengths);
     return true;
   };
 

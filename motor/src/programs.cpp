@@ -14,6 +14,13 @@ double min_jerk(double tau) {
   return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
 }
 
+double grasp_approach(double tau) {
+  if (tau <= 0.0) return 0.0;
+  if (tau >= 1.0) return 1.0;
+  // The integral of 60 t^2 (1 - t)^3 (a beta(3, 4) density).
+  return tau * tau * tau * (20.0 + tau * (-45.0 + tau * (36.0 - 10.0 * tau)));
+}
+
 // ---------------------------------------------------------------- MoveJoints
 
 namespace {
@@ -416,8 +423,11 @@ void HoldProgram::update(const MotorContext&, std::span<double> targets) {
 // ---------------------------------------------------------------- JointPath
 
 JointPathProgram::JointPathProgram(std::string name, std::vector<DofId> dofs, JointPath path, double duration,
-                                   int priority)
-    : MotorProgram(std::move(name), std::move(dofs), priority), path_(std::move(path)), duration_(std::max(duration, 1e-3)) {
+                                   int priority, PathTiming timing)
+    : MotorProgram(std::move(name), std::move(dofs), priority),
+      path_(std::move(path)),
+      duration_(std::max(duration, 1e-3)),
+      timing_(timing) {
   if (path_.empty()) throw InputError("motor program '" + this->name() + "': empty joint path");
   if (static_cast<std::size_t>(path_.waypoints().front().size()) != dofs_.size())
     throw InputError("motor program '" + this->name() + "': waypoints of " +
@@ -429,7 +439,7 @@ void JointPathProgram::start(const MotorContext& ctx) { t0_ = ctx.time; }
 
 void JointPathProgram::update(const MotorContext& ctx, std::span<double> targets) {
   const double tau = (ctx.time + ctx.dt - t0_) / duration_;
-  progress_ = min_jerk(tau);
+  progress_ = timing_ == PathTiming::GraspApproach ? grasp_approach(tau) : min_jerk(tau);
   path_.at(progress_, values_);
   for (std::size_t k = 0; k < dofs_.size(); ++k) targets[k] = values_[static_cast<Eigen::Index>(k)];
   if (tau >= 1.0 - 1e-9) finish();

@@ -305,6 +305,47 @@ TEST_P(EveryExample, ArmsAndTrunkNeverJump) {
   EXPECT_LT(worst, 8.5 * kDeg) << worst / kDeg << " deg in a tick, " << where;
 }
 
+// The hand's speed in a reach has one peak, before the middle: a hand that
+// must grasp decelerates for longer than it accelerates (peak at 33-45 % of
+// the movement: Jeannerod 1984; Marteniuk et al. 1987). Measured on the
+// wrist, by forward kinematics of the recorded frames, over each reach
+// that does not step first.
+TEST_P(EveryExample, TheHandSlowsDownForLongerThanItSpeedsUp) {
+  const Plan plan = load_plan(kExamples + "/" + GetParam());
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
+  int reaches = 0, plain = 0;
+  for (const BehaviorReport& b : r.behaviors) {
+    if (b.type != "reach" || b.detail.find("step") != std::string::npos) continue;
+    ++plain;
+    for (char hand : {'r', 'l'}) {
+      const JointId wrist = r.body.joint(std::string(1, hand) + "_radiocarpal");
+      BodyState s(r.body);
+      std::vector<double> speed, time;
+      Eigen::Vector3d last = Eigen::Vector3d::Zero();
+      for (const RecordedFrame& f : r.recording.frames) {
+        if (f.time < b.start - 1e-9 || f.time > b.end + 1e-9) continue;
+        s.q = f.q;
+        s.world_from_body = f.world_from_body;
+        forward_kinematics(r.body, s);
+        const Eigen::Vector3d p = s.world_from_joint[wrist].translation();
+        if (!time.empty()) speed.push_back((p - last).norm() / r.recording.frame_time);
+        time.push_back(f.time);
+        last = p;
+      }
+      if (speed.empty() || *std::max_element(speed.begin(), speed.end()) < 0.2) continue;  // the other hand, still
+      ++reaches;
+      const std::size_t peak = static_cast<std::size_t>(std::max_element(speed.begin(), speed.end()) - speed.begin());
+      const double share = (time[peak + 1] - b.start) / (b.end - b.start);
+      EXPECT_GT(share, 0.33) << b.path << " " << hand;
+      EXPECT_LT(share, 0.47) << b.path << " " << hand;
+    }
+  }
+  if (plain > 0 && std::string(GetParam()) != "press_button.xml") {
+    EXPECT_GT(reaches, 0);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
                          ::testing::Values("take_glass.xml", "move_glass.xml", "pinch_pen.xml", "take_ball.xml",
                                            "take_bottle.xml", "take_hammer.xml", "take_mug.xml", "carry_box.xml",

@@ -26,6 +26,12 @@ namespace prehend {
 
 /// Minimum-jerk position profile: 0 at tau <= 0, 1 at tau >= 1 (Flash & Hogan 1985).
 double min_jerk(double tau);
+/// A reach-to-grasp position profile: 0 at tau <= 0, 1 at tau >= 1, its
+/// speed 60 tau^2 (1 - tau)^3 peaking at 40 % of the movement, so that the
+/// hand decelerates for longer than it accelerates, as a hand that must
+/// grasp does (peak at 33-45 %: Jeannerod 1984, Marteniuk et al. 1987).
+/// Zero speed and acceleration at both ends, like min_jerk.
+double grasp_approach(double tau);
 
 /// The share of the contact tolerance a hand may rest in the table or touch
 /// a neighbour by (a closing finger, the palm drawn in): the rest is left
@@ -251,8 +257,15 @@ class HoldProgram : public MotorProgram {
   std::vector<double> values_;
 };
 
+/// How a JointPathProgram's progress goes over its duration.
+enum class PathTiming {
+  MinimumJerk,    ///< min_jerk: symmetric (a lift, a carry, a retract)
+  GraspApproach,  ///< grasp_approach: the longer deceleration of a reach to grasp
+};
+
 /// Takes `dofs` along `path` (one value per DOF in each waypoint) in
-/// `duration`, the progress a minimum-jerk profile (Flash & Hogan 1985). The
+/// `duration`, the progress a minimum-jerk profile (Flash & Hogan 1985) or
+/// the reach-to-grasp one (`timing`). The
 /// path was checked by its planner at the postures it will pass (the reach
 /// planner, motion_planner.h); the program only follows it, so nothing is
 /// solved per tick and no joint can jump. Starts from the path's first
@@ -260,7 +273,7 @@ class HoldProgram : public MotorProgram {
 class JointPathProgram : public MotorProgram {
  public:
   JointPathProgram(std::string name, std::vector<DofId> dofs, JointPath path, double duration,
-                   int priority = priority::kMove);
+                   int priority = priority::kMove, PathTiming timing = PathTiming::MinimumJerk);
   void start(const MotorContext& ctx) override;
   void update(const MotorContext& ctx, std::span<double> targets) override;
   double progress() const { return progress_; }
@@ -268,6 +281,7 @@ class JointPathProgram : public MotorProgram {
  private:
   JointPath path_;
   double duration_;
+  PathTiming timing_;
   double t0_ = 0.0;
   double progress_ = 0.0;
   Eigen::VectorXd values_;
