@@ -17,10 +17,10 @@ namespace {
 // Step lengths, as shares of the stature. A walking step is about 0.41 to
 // 0.45 of it (the usual rule of gait texts and pedometers); a step that
 // closes up (the other foot set beside the first) is shorter: this model
-// takes a quarter forward or back, a fifth sideways (docs/motion.md).
+// takes a quarter forward or back, a fifth sideways (docs/motion-planning.md).
 constexpr double kForwardStep = 0.25;
 constexpr double kSidewaysStep = 0.20;
-constexpr int kMaxSteps = 2;  // "a step or two" (docs/motion.md)
+constexpr int kMaxSteps = 2;  // "a step or two" (docs/motion-planning.md)
 constexpr double kStepTime = 0.6;  // s per step, both feet
 // Half the body's depth at the hips (about 0.15 m at 1.75 m): no object may
 // come nearer the pelvis's vertical line than this, unless it was nearer at
