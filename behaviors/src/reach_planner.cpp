@@ -394,10 +394,13 @@ std::optional<JointPath> plan_way(WayQuery& w) {
   // The whole path over a transport (waypoints over the arm and trunk):
   // the fingers open to wide by three quarters of it, the approach follows.
   // The progress shared out by the wrist's own travel: each segment cut
-  // into pieces of about a centimetre of the hand's (the same straight
-  // segments, so the same checked postures), each piece as long as the
-  // wrist moves in the world with the trunk as it is there, or 3 cm per
-  // radian of the largest joint turn where that is more. The wrist's speed
+  // into pieces of about a centimetre of the hand's travel or a degree of
+  // joint turn (the same straight segments, so the same checked postures),
+  // each piece as long as the wrist moves in the world with the trunk as it
+  // is there, or 3 cm per radian of the largest joint turn where that is
+  // more (the arm settling its swivel moves the joints, not the wrist: it
+  // still takes time). More than that makes the hand pause mid-reach where
+  // the tracked path turns the swivel quickly (a second speed peak). The wrist's speed
   // then follows the program's profile, its peak where the profile puts it
   // (along a segment straight in joint space the hand moves unevenly).
   BodyState timing_state = w.now;
@@ -412,7 +415,9 @@ std::optional<JointPath> plan_way(WayQuery& w) {
     std::vector<double> fine_lengths;
     Eigen::Vector3d last = wrist_at(waypoints.front());
     for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
-      const int pieces = std::clamp(static_cast<int>(std::ceil(lengths[k] / 0.01)), 1, 16);
+      const double segment_turn = (waypoints[k + 1].head(na + ns) - waypoints[k].head(na + ns)).cwiseAbs().maxCoeff();
+      const int pieces = std::clamp(
+          static_cast<int>(std::ceil(std::max(lengths[k] / 0.01, segment_turn / (1.0 * kDeg)))), 1, 32);
       for (int i = 1; i <= pieces; ++i) {
         Eigen::VectorXd x = waypoints[k] + (double(i) / pieces) * (waypoints[k + 1] - waypoints[k]);
         const Eigen::Vector3d at = wrist_at(x);
