@@ -1,6 +1,5 @@
 #include "sphere_mesh_contact.h"
 
-#include <BulletCollision/CollisionDispatch/SphereTriangleDetector.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
@@ -9,32 +8,55 @@ namespace prehend::detail {
 
 namespace {
 
-// Per triangle, Bullet's sphere-triangle test (the one
-// btSphereTriangleCollisionAlgorithm runs), in the mesh's frame; keeps the
-// deepest point. One triangle shape and one detector serve every triangle.
+// The point of triangle abc nearest p (Ericson, Real-Time Collision
+// Detection, 2005, §5.1.5: by the Voronoi region of p).
+btVector3 closest_on_triangle(const btVector3& p, const btVector3& a, const btVector3& b, const btVector3& c) {
+  const btVector3 ab = b - a, ac = c - a, ap = p - a;
+  const btScalar d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const btVector3 bp = p - b;
+  const btScalar d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const btScalar vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const btVector3 cp = p - c;
+  const btScalar d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const btScalar vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const btScalar va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const btScalar denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Per triangle, the nearest point to the sphere's centre, in the mesh's
+// frame; keeps the deepest overlap (the triangles count from either side,
+// as Bullet's SphereTriangleDetector counts them).
 struct DeepestTriangle : btTriangleCallback {
   btVector3 centre;  // mesh frame
-  btScalar threshold;
-  btTriangleShape triangle{btVector3(0, 0, 0), btVector3(0, 0, 0), btVector3(0, 0, 0)};
-  SphereTriangleDetector detector;
+  btScalar radius;
   bool found = false;
   btVector3 point, normal;  // mesh frame; normal from the mesh towards the centre
   btScalar distance = 0;    // < 0: overlap
 
-  DeepestTriangle(btSphereShape* sphere, const btVector3& c, btScalar t)
-      : centre(c), threshold(t), detector(sphere, &triangle, t) {}
+  DeepestTriangle(btScalar r, const btVector3& c) : centre(c), radius(r) {}
 
   void processTriangle(btVector3* v, int, int) override {
-    triangle.m_vertices1[0] = v[0];
-    triangle.m_vertices1[1] = v[1];
-    triangle.m_vertices1[2] = v[2];
-    btVector3 p, n;
-    btScalar d = 0, time_of_impact = 1;
-    if (!detector.collide(centre, p, n, d, time_of_impact, threshold)) return;
-    if (d > 0 || (found && !(d < distance))) return;  // only touching points; the first of equals
+    const btVector3 p = closest_on_triangle(centre, v[0], v[1], v[2]);
+    const btVector3 to_centre = centre - p;
+    const btScalar d2 = to_centre.length2();
+    if (d2 > radius * radius) return;  // only touching points
+    const btScalar length = btSqrt(d2);
+    const btScalar d = length - radius;
+    if (found && !(d < distance)) return;  // the first of equals
     found = true;
     point = p;
-    normal = n;
+    if (length > SIMD_EPSILON) {
+      normal = to_centre / length;
+    } else {  // the centre on the triangle: its face normal
+      normal = (v[1] - v[0]).cross(v[2] - v[0]).normalized();
+    }
     distance = d;
   }
 };
@@ -77,8 +99,7 @@ bool nearest_surface(const btBvhTriangleMeshShape& mesh, const btVector3& local,
                      btScalar& distance) {
   const btScalar span = (mesh.getLocalAabbMax() - mesh.getLocalAabbMin()).length();
   for (btScalar r = 2 * radius; r < 2 * span; r *= 2) {
-    btSphereShape probe(r);
-    DeepestTriangle deepest(&probe, local, 0);
+    DeepestTriangle deepest(r, local);
     const btVector3 half(r, r, r);
     mesh.processAllTriangles(&deepest, local - half, local + half);
     if (!deepest.found) continue;
@@ -101,9 +122,7 @@ bool deepest_sphere_mesh_contact(const btBvhTriangleMeshShape& mesh, const btTra
   // Separations up to the threshold are reported by the test and dropped
   // here, as the manifold path dropped them.
   const btVector3 local = world_from_mesh.invXform(centre);
-  // SphereTriangleDetector reads the radius through a non-const pointer
-  // but does not change the shape.
-  DeepestTriangle deepest(const_cast<btSphereShape*>(&sphere), local, threshold);
+  DeepestTriangle deepest(sphere.getRadius(), local);
   const btScalar reach = sphere.getRadius() + threshold;
   const btVector3 half(reach, reach, reach);
   mesh.processAllTriangles(&deepest, local - half, local + half);

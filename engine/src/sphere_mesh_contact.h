@@ -6,8 +6,10 @@
 // sphere-triangle algorithm, and feeds each point through a persistent
 // manifold that the pass then searches for the deepest one: most of a
 // tick's collision time went there, not into the geometry. This walks the
-// same Bullet BVH (processAllTriangles) and runs the same exact test
-// (SphereTriangleDetector::collide) on each triangle, keeping the deepest.
+// same Bullet BVH (processAllTriangles) and takes each triangle's point
+// nearest the centre (Ericson 2005, §5.1.5), keeping the deepest: the
+// answers of Bullet's SphereTriangleDetector, without its per-triangle
+// plane and edge tests (the scenario suite's tracks are byte-identical).
 
 #pragma once
 
