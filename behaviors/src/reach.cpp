@@ -16,28 +16,42 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
     if (const std::string why = detail::cannot_hold(ctx.actor, *object, *part, p_.bimanual); !why.empty())
       return fail(ctx, OutcomeKind::CannotHold, why);
   Hand& hand = ctx.actor.hand(p_.side);
-  const bool paired = ctx.actor.reach_lean.time == ctx.time;
-  const std::optional<double> lean = paired ? std::optional<double>(ctx.actor.reach_lean.lean) : std::nullopt;
+  const Actor::PlannedLean& first = ctx.actor.reach_lean;
+  const bool paired = first.time == ctx.time;
+  const std::optional<detail::TrunkLean> lean =
+      paired ? std::optional<detail::TrunkLean>({first.lean, first.twist}) : std::nullopt;
+  // The other hand's reach of a two-handed take, started in this tick,
+  // steps first: this one plans from where its steps end and starts with it.
+  BodyState stepped = *ctx.actor.state;
+  if (paired && first.stance) {
+    stepped.world_from_body = *first.stance;
+    forward_kinematics(*ctx.actor.body, stepped);
+    wait_for_ = first.steps;
+  }
   // Beyond the arm and the spine's lean from where the actor stands, a
   // step or two towards the part, the reach planned from where they end;
   // only where no step helps, bending from the hips here (a person steps
   // up to a high table rather than fold over it, and bends over a low one
-  // standing against it). Not for one hand of a two-handed take (both
-  // reaches plan from one stance).
-  const bool may_step = !paired && !p_.bimanual;
+  // standing against it). The first reach of a two-handed take does not
+  // turn the trunk towards its side (the other hand needs it too).
+  const bool may_step = !paired;
+  const bool may_turn = !p_.bimanual;
   detail::ReachPlan plan =
-      detail::plan_reach(ctx, *ctx.actor.state, hand, *object, *part, type, p_.approach_distance, lean,
-                         may_step ? detail::TrunkUse::SpineAndTwist : detail::TrunkUse::All);
+      detail::plan_reach(ctx, stepped, hand, *object, *part, type, p_.approach_distance, lean,
+                         may_step ? detail::TrunkUse::SpineAndTwist : detail::TrunkUse::All, may_turn);
   std::string detail;
+  std::optional<Eigen::Isometry3d> stance;
   if (!plan.found() && plan.unreached && may_step) {
-    detail::StepPlan step = detail::plan_step(ctx, hand, *object, *part, type, p_.approach_distance);
+    detail::StepPlan step = detail::plan_step(ctx, hand, *object, *part, type, p_.approach_distance, may_turn);
     if (step.found()) {
       detail = step.describe(ctx.actor.state->world_from_body) + ", then ";
       step_ = run(ctx, detail::steps_by(ctx.actor, step.displacement, p_.side, "step towards " + p_.object));
+      stance = ctx.actor.state->world_from_body;
+      stance->translation() += step.displacement;
       plan = std::move(step.reach);
     } else {
-      detail::ReachPlan bent = detail::plan_reach(ctx, *ctx.actor.state, hand, *object, *part, type,
-                                                  p_.approach_distance, lean, detail::TrunkUse::HipHinge);
+      detail::ReachPlan bent = detail::plan_reach(ctx, stepped, hand, *object, *part, type, p_.approach_distance,
+                                                  lean, detail::TrunkUse::HipHinge, may_turn);
       if (!bent.found() && bent.unreached)
         return fail(ctx, OutcomeKind::CannotReach, plan.failure + (step.failure.empty() ? "" : ", " + step.failure));
       plan = std::move(bent);
@@ -46,14 +60,14 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   if (!plan.found())
     return fail(ctx, OutcomeKind::CannotReach,
                 plan.failure + (paired ? " (with the trunk leaning as the other hand's reach needs)" : ""));
-  if (!paired) ctx.actor.reach_lean = {ctx.time, plan.lean};
+  if (!paired) ctx.actor.reach_lean = {ctx.time, plan.lean, plan.twist, stance, step_};
   target_ = plan.target;
   set_detail(detail + plan.describe());
   path_dofs_ = std::move(plan.dofs);
   path_ = std::move(plan.trajectory);
   hand.thumb_variant = plan.thumb_variant;
   hand.palm_gap = type.palm_clearance + target_.standoff;
-  if (step_ < 0) start_reach(ctx);
+  if (step_ < 0 && wait_for_ < 0) start_reach(ctx);
 }
 
 // The arm, the trunk and the fingers along the planned path: the fingers
@@ -65,10 +79,11 @@ void ReachBehavior::start_reach(BehaviorContext& ctx) {
 }
 
 void ReachBehavior::on_update(BehaviorContext& ctx) {
-  if (reach_ < 0) {
-    const MotorProgram* step = ctx.actor.motor->program(step_);
-    if (step->status() == ProgramStatus::Stopped) return fail(ctx, OutcomeKind::CannotReach, step->reason());
-    if (step->status() == ProgramStatus::ReachedGoal) start_reach(ctx);
+  if (reach_ < 0) {  // stepping first (its own steps, or the other hand's reach's)
+    const MotorProgram* steps = ctx.actor.motor->program(step_ >= 0 ? step_ : wait_for_);
+    if (!steps) return fail(ctx, OutcomeKind::CannotReach, "the other hand's reach ended before its steps did");
+    if (steps->status() == ProgramStatus::Stopped) return fail(ctx, OutcomeKind::CannotReach, steps->reason());
+    if (steps->status() == ProgramStatus::ReachedGoal) start_reach(ctx);
     return;
   }
   end_with(ctx, reach_, OutcomeKind::CannotReach);

@@ -594,7 +594,7 @@ std::string ReachPlan::describe() const {
 
 ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
                      const GraspPart& part, const GraspType& type, double approach_distance,
-                     std::optional<double> only_lean, TrunkUse trunk) {
+                     std::optional<TrunkLean> only_trunk, TrunkUse trunk, bool may_turn) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
@@ -661,17 +661,18 @@ ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& ha
   std::vector<double> kLeans;
   for (double lean : kAllLeans)
     if (lean <= detail::kSpineLean || spine.size() > 2) kLeans.push_back(lean);  // a body without the hinge stops at 80
-  if (only_lean) kLeans = {*only_lean};
+  if (only_trunk) kLeans = {only_trunk->lean};
   const int kSpineLeans = static_cast<int>(std::count_if(kLeans.begin(), kLeans.end(), [](double l) { return l <= detail::kSpineLean; }));
   const int kUntwisted = static_cast<int>(kLeans.size());
   // Then, for a part across the body from the hand (a right hand reaching
   // left of the midline), the spine's leans with the trunk turned towards
   // it by 20 or 40 deg, as people turn to reach across: searched where the
   // spine's leans alone get the arm to no pose, before bending from the
-  // hips. Not for a two-handed take's second reach (one lean for both).
+  // hips. A two-handed take's second reach takes the first's lean and turn.
   std::vector<double> kTwists(kLeans.size(), 0.0);  // deg, + to the left
+  if (only_trunk) kTwists = {only_trunk->twist};
   const double across = (now.world_from_body.inverse() * object.world_from_object.translation()).x();  // + left
-  if (!only_lean && (side == 'r' ? across > 0.0 : across < 0.0))
+  if (!only_trunk && may_turn && (side == 'r' ? across > 0.0 : across < 0.0))
     for (double twist : {20.0, 40.0})
       for (int l = 0; l < kSpineLeans; ++l) {
         kTwists.push_back(side == 'r' ? twist : -twist);

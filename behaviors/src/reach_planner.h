@@ -38,11 +38,20 @@ struct ReachPlan {
 /// the body, turned towards it), then bending from the hips.
 enum class TrunkUse { SpineAndTwist, HipHinge, All };
 
+/// A trunk posture a reach plans with (deg): the lean, and the turn (+ to
+/// the left).
+struct TrunkLean {
+  double lean = 0.0, twist = 0.0;
+};
+
 /// From posture `from` (the actor's now, or where a step would put it).
-/// `only_lean` (deg): plan with that trunk lean alone (the other hand's
-/// reach, started in the same tick, chose it).
+/// `only_trunk`: plan with that trunk lean and turn alone (the other hand's
+/// reach, started in the same tick, chose them). `may_turn`: false for the
+/// first reach of a two-handed take (turning towards one hand's side takes
+/// the trunk from the other hand).
 ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
                      const GraspPart& part, const GraspType& type, double approach_distance,
-                     std::optional<double> only_lean = std::nullopt, TrunkUse trunk = TrunkUse::All);
+                     std::optional<TrunkLean> only_trunk = std::nullopt, TrunkUse trunk = TrunkUse::All,
+                     bool may_turn = true);
 
 }  // namespace prehend::detail

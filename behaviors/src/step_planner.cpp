@@ -237,7 +237,7 @@ StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObje
 }
 
 StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                   const GraspType& type, double approach_distance) {
+                   const GraspType& type, double approach_distance, bool may_turn) {
   const StepStances stances = step_stances(ctx, hand, object, part);
   StepPlan plan;
   plan.failure = stances.failure;
@@ -255,7 +255,8 @@ StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& ob
     BodyState stepped = now;
     stepped.world_from_body.translation() += displacement;
     forward_kinematics(body, stepped);
-    ReachPlan reach_plan = plan_reach(ctx, stepped, hand, object, part, type, approach_distance);
+    ReachPlan reach_plan =
+        plan_reach(ctx, stepped, hand, object, part, type, approach_distance, std::nullopt, TrunkUse::All, may_turn);
     if (!reach_plan.found()) {
       const StepPlan tried{displacement, step_count(stature, displacement, now.world_from_body), {}, {}};
       plan.failure = "and after " + tried.describe(now.world_from_body) + ": " + reach_plan.failure;

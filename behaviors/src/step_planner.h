@@ -41,9 +41,9 @@ struct StepStances {
 StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part);
 
 /// A reach planned from the first of step_stances() (at most three tried)
-/// from which one is found.
+/// from which one is found (`may_turn` as plan_reach's).
 StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
-                   const GraspType& type, double approach_distance);
+                   const GraspType& type, double approach_distance, bool may_turn = true);
 
 /// What `steps` (not started) would drive a hand or a held object into, as
 /// "held 'glass' into 'bottle'": both hands' sensors and what they hold, at

@@ -68,13 +68,18 @@ struct Actor {
   MotorControl* motor = nullptr;
   Hand right, left;
   std::vector<GraspRecord> grasps;
-  /// The trunk lean (deg) the last reach planned, and when it started: a
-  /// reach of the other hand starting in the same tick (a two-handed take)
-  /// plans with the same lean, so that both arms' paths are made for the
-  /// trunk they will both have.
+  /// The trunk lean and turn (deg) the last reach planned, and when it
+  /// started: a reach of the other hand starting in the same tick (a
+  /// two-handed take) plans with the same, so that both arms' paths are
+  /// made for the trunk they will both have.
   struct PlannedLean {
     double time = -1.0;
     double lean = 0.0;
+    double twist = 0.0;
+    /// Where that reach steps to first (its steps' program), for the other
+    /// hand's reach to plan from there and start with it.
+    std::optional<Eigen::Isometry3d> stance;
+    ProgramId steps = -1;
   } reach_lean;
 
   Hand& hand(char side) { return side == 'l' ? left : right; }

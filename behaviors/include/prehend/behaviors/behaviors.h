@@ -42,6 +42,7 @@ class ReachBehavior : public Behavior {
   Params p_;
   GraspTarget target_;
   ProgramId step_ = -1;   // the steps towards the part, when it is out of reach from where the actor stands
+  ProgramId wait_for_ = -1;  // the other hand's reach's steps, for the second reach of a two-handed take
   ProgramId reach_ = -1;
   std::vector<DofId> path_dofs_;  // the reach's, planned from where it starts
   JointPath path_;
