@@ -569,12 +569,14 @@ void RetractBehavior::on_update(BehaviorContext& ctx) {
     const MotorProgram* move = ctx.actor.motor->program(move_);
     Eigen::Vector3d back = ctx.actor.motor->home().translation() - ctx.actor.state->world_from_body.translation();
     back.y() = 0.0;
-    if (move && move->status() == ProgramStatus::ReachedGoal && ctx.actor.motor->moved() && back.norm() > 1e-3) {
+    const MotorProgram* stepping = ctx.actor.motor->program(ctx.actor.steps_back);
+    if (move && move->status() == ProgramStatus::ReachedGoal && ctx.actor.motor->moved() && back.norm() > 1e-3 &&
+        !(stepping && stepping->running())) {
       // Not where that would drive the other hand or what it holds into
       // something: the actor stays where it is.
       std::unique_ptr<StepProgram> steps = detail::steps_by(ctx.actor, back, p_.side, "step back");
       if (const std::string what = detail::steps_blocked(ctx, *steps); what.empty()) {
-        step_back_ = run(ctx, std::move(steps));
+        step_back_ = ctx.actor.steps_back = run(ctx, std::move(steps));
         return;
       } else {
         set_detail("no step back: it would take " + what);

@@ -81,6 +81,9 @@ struct Actor {
     std::optional<Eigen::Isometry3d> stance;
     ProgramId steps = -1;
   } reach_lean;
+  /// The steps back home a retract started: one retract of a two-handed
+  /// pair steps back, the other does not start steps of its own.
+  ProgramId steps_back = -1;
 
   Hand& hand(char side) { return side == 'l' ? left : right; }
   /// The hand's sensors: ids first_sensor .. first_sensor + 20.
