@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -150,26 +152,27 @@ TEST(SensorContactStates, ManyTrianglesGiveOneContactPerObject) {
   EXPECT_NEAR(world.contacts()[0].point.x(), 0.035, 2e-4);
 }
 
-// Closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision
-// Detection §5.1.5): the oracle for the sensor-mesh answers below.
+// Closest point of segment ab to p.
+Vector3d closest_on_segment(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return a + t * (b - a);
+}
+
+// Closest point of triangle (a, b, c) to p: its projection on the plane
+// when that falls inside (all barycentric coordinates >= 0), else the
+// nearest point of the three edges. The oracle for the sensor-mesh answers
+// below, worked out another way than the engine's (Ericson's Voronoi
+// regions, sphere_mesh_contact.cpp).
 Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
-  const Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  const Vector3d n = (b - a).cross(c - a);
+  const Vector3d q = p - (p - a).dot(n) / n.squaredNorm() * n;
+  const double area = n.squaredNorm();
+  const double u = (c - b).cross(q - b).dot(n) / area, v = (a - c).cross(q - c).dot(n) / area;
+  if (u >= 0 && v >= 0 && u + v <= 1) return q;
+  Vector3d best = closest_on_segment(p, a, b);
+  for (const Vector3d& e : {closest_on_segment(p, b, c), closest_on_segment(p, c, a)})
+    if ((e - p).squaredNorm() < (best - p).squaredNorm()) best = e;
+  return best;
 }
 
 // Every triangle of the mesh, by brute force: a sensor touches a mesh when

@@ -180,25 +180,40 @@ TEST(TakeGlass, SucceedsWithEveryFingerOnTheGlass) {
   EXPECT_NEAR(after - before, 0.10, 0.01);
 }
 
+// The speed (m/s) of a point fixed to `joint` between the recorded frames
+// from `from` to `to` (s), by forward kinematics, with the time of the frame
+// each speed ends at.
+struct PointSpeeds {
+  std::vector<double> speed, time;
+};
+PointSpeeds point_speeds(const RunResult& r, JointId joint, const Eigen::Vector3d& point, double from, double to) {
+  PointSpeeds out;
+  BodyState s(r.body);
+  Eigen::Vector3d last = Eigen::Vector3d::Zero();
+  bool first = true;
+  for (const RecordedFrame& f : r.recording.frames) {
+    if (f.time < from - 1e-9 || f.time > to + 1e-9) continue;
+    s.q = f.q;
+    s.world_from_body = f.world_from_body;
+    forward_kinematics(r.body, s);
+    const Eigen::Vector3d p = s.world_from_joint[joint] * point;
+    if (!first) {
+      out.speed.push_back((p - last).norm() / r.recording.frame_time);
+      out.time.push_back(f.time);
+    }
+    first = false;
+    last = p;
+  }
+  return out;
+}
+
 TEST(TakeGlass, HandSpeedDuringTheReachIsBellShaped) {
   const RunResult& r = take_glass();
   const BehaviorReport& reach = r.behaviors.at(0);
   ASSERT_EQ(reach.type, "reach");
-  BodyState s(r.body);
-  const JointId wrist = r.body.joint("r_radiocarpal");
   // The hand's reference point (the palm frame the reach moves), not the wrist.
-  const Eigen::Vector3d palm = palm_frame(r.body, 'r').translation();
-  std::vector<double> speed;
-  Eigen::Vector3d last = Eigen::Vector3d::Zero();
-  for (const RecordedFrame& f : r.recording.frames) {
-    if (f.time < reach.start - 1e-9 || f.time > reach.end + 1e-9) continue;
-    s.q = f.q;
-    s.world_from_body = f.world_from_body;
-    forward_kinematics(r.body, s);
-    const Eigen::Vector3d p = s.world_from_joint[wrist] * palm;
-    if (!speed.empty() || f.time > reach.start + 1e-9) speed.push_back((p - last).norm() / r.recording.frame_time);
-    last = p;
-  }
+  const std::vector<double> speed =
+      point_speeds(r, r.body.joint("r_radiocarpal"), palm_frame(r.body, 'r').translation(), reach.start, reach.end).speed;
   ASSERT_GT(speed.size(), 100u);
   const auto peak = std::max_element(speed.begin(), speed.end()) - speed.begin();
   const double at = double(peak) / double(speed.size());
@@ -319,24 +334,12 @@ TEST_P(EveryExample, TheHandSlowsDownForLongerThanItSpeedsUp) {
     if (b.type != "reach" || b.detail.find("step") != std::string::npos) continue;
     ++plain;
     for (char hand : {'r', 'l'}) {
-      const JointId wrist = r.body.joint(std::string(1, hand) + "_radiocarpal");
-      BodyState s(r.body);
-      std::vector<double> speed, time;
-      Eigen::Vector3d last = Eigen::Vector3d::Zero();
-      for (const RecordedFrame& f : r.recording.frames) {
-        if (f.time < b.start - 1e-9 || f.time > b.end + 1e-9) continue;
-        s.q = f.q;
-        s.world_from_body = f.world_from_body;
-        forward_kinematics(r.body, s);
-        const Eigen::Vector3d p = s.world_from_joint[wrist].translation();
-        if (!time.empty()) speed.push_back((p - last).norm() / r.recording.frame_time);
-        time.push_back(f.time);
-        last = p;
-      }
+      const auto [speed, time] =
+          point_speeds(r, r.body.joint(std::string(1, hand) + "_radiocarpal"), Eigen::Vector3d::Zero(), b.start, b.end);
       if (speed.empty() || *std::max_element(speed.begin(), speed.end()) < 0.2) continue;  // the other hand, still
       ++reaches;
       const std::size_t peak = static_cast<std::size_t>(std::max_element(speed.begin(), speed.end()) - speed.begin());
-      const double share = (time[peak + 1] - b.start) / (b.end - b.start);
+      const double share = (time[peak] - b.start) / (b.end - b.start);
       EXPECT_GT(share, 0.33) << b.path << " " << hand;
       EXPECT_LT(share, 0.47) << b.path << " " << hand;
     }
