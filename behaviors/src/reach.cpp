@@ -22,12 +22,14 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
       paired ? std::optional<detail::TrunkLean>({first.lean, first.twist}) : std::nullopt;
   // The other hand's reach of a two-handed take, started in this tick,
   // steps first: this one plans from where its steps end and starts with it.
-  BodyState stepped = *ctx.actor.state;
+  std::optional<BodyState> stepped;
   if (paired && first.stance) {
-    stepped.world_from_body = *first.stance;
-    forward_kinematics(*ctx.actor.body, stepped);
+    stepped = *ctx.actor.state;
+    stepped->world_from_body = *first.stance;
+    forward_kinematics(*ctx.actor.body, *stepped);
     wait_for_ = first.steps;
   }
+  const BodyState& from = stepped ? *stepped : *ctx.actor.state;
   // Beyond the arm and the spine's lean from where the actor stands, a
   // step or two towards the part, the reach planned from where they end;
   // only where no step helps, bending from the hips here (a person steps
@@ -37,7 +39,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
   const bool may_step = !paired;
   const bool may_turn = !p_.bimanual;
   detail::ReachPlan plan =
-      detail::plan_reach(ctx, stepped, hand, *object, *part, type, p_.approach_distance, lean,
+      detail::plan_reach(ctx, from, hand, *object, *part, type, p_.approach_distance, lean,
                          may_step ? detail::TrunkUse::SpineAndTwist : detail::TrunkUse::All, may_turn);
   std::string detail;
   std::optional<Eigen::Isometry3d> stance;
@@ -50,7 +52,7 @@ void ReachBehavior::on_start(BehaviorContext& ctx) {
       stance->translation() += step.displacement;
       plan = std::move(step.reach);
     } else {
-      detail::ReachPlan bent = detail::plan_reach(ctx, stepped, hand, *object, *part, type, p_.approach_distance,
+      detail::ReachPlan bent = detail::plan_reach(ctx, from, hand, *object, *part, type, p_.approach_distance,
                                                   lean, detail::TrunkUse::HipHinge, may_turn);
       if (!bent.found() && bent.unreached)
         return fail(ctx, OutcomeKind::CannotReach, plan.failure + (step.failure.empty() ? "" : ", " + step.failure));

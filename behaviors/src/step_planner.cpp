@@ -72,6 +72,21 @@ int step_count(double stature, const Eigen::Vector3d& displacement, const Eigen:
   return std::max(1, static_cast<int>(std::ceil(displacement.norm() / length - 1e-9)));
 }
 
+/// Where a step or two (each at most a quarter of the stature forward, a
+/// fifth sideways) could take the actor so that some trunk lean brings the
+/// shoulder within easy reach of the part, the body's footprint staying
+/// clear of everything on the floor on the way: per direction the stance
+/// whose steps and lean cost least, cheapest first. None, and no failure,
+/// when some lean brings it within reach from where the actor stands.
+struct StepStances {
+  struct Stance {
+    double cost;                   ///< m of stepping, the lean counted as stepping
+    Eigen::Vector3d displacement;  ///< world, horizontal
+  };
+  std::vector<Stance> stances;
+  std::string failure;   ///< why there is no stance
+};
+
 }  // namespace
 
 std::string steps_blocked(BehaviorContext& ctx, StepProgram& steps) {
@@ -142,6 +157,8 @@ std::unique_ptr<StepProgram> steps_by(const Actor& actor, const Eigen::Vector3d&
   if (std::abs(d.x()) > 0.5 * std::abs(d.z())) lead = d.x() > 0 ? 'l' : 'r';
   return std::make_unique<StepProgram>(std::move(name), body, displacement, steps, kStepTime, lead);
 }
+
+namespace {
 
 StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part) {
   StepStances out;
@@ -235,6 +252,8 @@ StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObje
   }
   return out;
 }
+
+}  // namespace
 
 StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
                    const GraspType& type, double approach_distance, bool may_turn) {

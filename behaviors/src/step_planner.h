@@ -24,24 +24,13 @@ struct StepPlan {
   std::string describe(const Eigen::Isometry3d& world_from_body) const;
 };
 
-/// Where a step or two (each at most a quarter of the stature forward, a
-/// fifth sideways) could take the actor so that some trunk lean brings the
-/// shoulder within easy reach of the part, the body's footprint staying
-/// clear of everything on the floor on the way: per direction the stance
-/// whose steps and lean cost least, cheapest first. None, and no failure,
-/// when some lean brings it within reach from where the actor stands.
-struct StepStances {
-  struct Stance {
-    double cost;                   ///< m of stepping, the lean counted as stepping
-    Eigen::Vector3d displacement;  ///< world, horizontal
-  };
-  std::vector<Stance> stances;
-  std::string failure;   ///< why there is no stance
-};
-StepStances step_stances(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part);
-
-/// A reach planned from the first of step_stances() (at most three tried)
-/// from which one is found (`may_turn` as plan_reach's).
+/// A reach planned after a step or two (each at most a quarter of the
+/// stature forward, a fifth sideways) that bring the part within easy
+/// reach of the shoulder with some trunk lean, the body's footprint clear
+/// of everything on the floor on the way: from the three cheapest stances
+/// in steps and lean, the first from which a reach is found (`may_turn` as
+/// plan_reach's). No step, and no failure, when some lean already brings
+/// the part within reach from where the actor stands.
 StepPlan plan_step(BehaviorContext& ctx, const Hand& hand, const SceneObject& object, const GraspPart& part,
                    const GraspType& type, double approach_distance, bool may_turn = true);
 
