@@ -9,6 +9,9 @@ pkg_check_modules(BULLETCOLL REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Qhull REQUIRED)
+# GLPK (Debian libglpk-dev) ships neither a CMake config nor a .pc file.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
 
 add_library(prehend_engine
   src/error.cpp
@@ -39,10 +42,12 @@ add_library(prehend_engine
   src/animation_export.cpp
   src/grasp_quality.cpp
   src/grasp_wrench_space.cpp
+  src/grasp_holding.cpp
 )
 add_library(prehend::engine ALIAS prehend_engine)
 target_include_directories(prehend_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL PkgConfig::OSMESA PNG::PNG Qhull::qhullcpp Qhull::qhull_r)
+target_link_libraries(prehend_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp PkgConfig::BULLETCOLL PkgConfig::OSMESA PNG::PNG Qhull::qhullcpp Qhull::qhull_r ${GLPK_LIBRARY})
+target_include_directories(prehend_engine PRIVATE ${GLPK_INCLUDE_DIR})
 target_compile_definitions(prehend_engine PRIVATE PREHEND_DEFAULT_ASSET_DIR="${PREHEND_ASSET_DIR}")
 # qhull's C++ headers (2020.2) name constructors with template-ids, which
 # C++20 rejects: this one file is compiled as C++17.

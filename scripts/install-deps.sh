@@ -12,7 +12,7 @@ packages=(
   libosmesa6-dev libpng-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
   nlohmann-json3-dev libcli11-dev
-  liborocos-kdl-dev libompl-dev
+  liborocos-kdl-dev libompl-dev libglpk-dev
   ffmpeg nodejs npm
 )
 

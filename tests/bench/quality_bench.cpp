@@ -9,6 +9,8 @@
 //   BM_EpsilonLInf             L-infinity epsilon, support points
 //   BM_EpsilonAndVolumeLInf    L-infinity epsilon and volume, support points (3 and 4 contacts)
 //   BM_QhullEpsilonAndVolumeLInf  the same with qhull on the pruned Minkowski sum (3 contacts)
+//   BM_HoldingCheck            can they hold 0.5 kg and a 20 % push (GLPK, 16 LPs), soft pads
+//                              (torsion of a 4 mm patch: 16 edge forces a contact), 5 digits of 66 N
 
 #include <benchmark/benchmark.h>
 
@@ -16,6 +18,7 @@
 #include <random>
 #include <utility>
 
+#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/grasp_quality.h"
 
 namespace {
@@ -60,6 +63,19 @@ void BM_EpsilonLInf(benchmark::State& st) { run(st, WrenchSpace::LInf, false, Hu
 void BM_EpsilonAndVolumeLInf(benchmark::State& st) { run(st, WrenchSpace::LInf, true, HullMethod::SupportPoints); }
 void BM_QhullEpsilonAndVolumeLInf(benchmark::State& st) { run(st, WrenchSpace::LInf, true, HullMethod::Qhull); }
 
+void BM_HoldingCheck(benchmark::State& st) {
+  const int contacts = static_cast<int>(st.range(0));
+  std::vector<std::vector<WrenchContact>> grasps = sets(contacts);
+  for (auto& g : grasps)
+    for (WrenchContact& c : g) c.torsion = soft_finger_torsion(c.mu, 0.004);
+  std::vector<ForceLimit> digits(5, ForceLimit{{}, 66.0});
+  for (int c = 0; c < contacts; ++c) digits[static_cast<std::size_t>(c % 5)].contacts.push_back(c);
+  HoldingLoad load;
+  load.mass = 0.5;
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(check_holding(grasps[i++ % grasps.size()], digits, load));
+}
+
 BENCHMARK(BM_Epsilon)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EpsilonAndVolume)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_QhullEpsilon)->Arg(16)->Unit(benchmark::kMillisecond);
@@ -67,6 +83,7 @@ BENCHMARK(BM_QhullEpsilonAndVolume)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kM
 BENCHMARK(BM_EpsilonLInf)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EpsilonAndVolumeLInf)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_QhullEpsilonAndVolumeLInf)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoldingCheck)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

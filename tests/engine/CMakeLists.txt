@@ -12,6 +12,7 @@ add_executable(engine_tests
   recording_test.cpp
   render_test.cpp
   grasp_quality_test.cpp
+  grasp_holding_test.cpp
   rig_import_test.cpp
   animation_export_test.cpp
   shape_test.cpp
