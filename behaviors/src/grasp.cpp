@@ -1,13 +1,19 @@
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "hand_support.h"
 #include "prehend/behaviors/grasp_choice.h"
 #include "prehend/behaviors/grasp_frames.h"
 #include "prehend/behaviors/behaviors.h"
+#include "prehend/engine/text_format.h"
 #include "prehend/motor/programs.h"
 
 namespace prehend {
+
+namespace {
+constexpr double kThumbOpening = 0.2;  // s
+}  // namespace
 
 void GraspBehavior::on_start(BehaviorContext& ctx) {
   const SceneObject* object = ctx.scene.find_object(p_.object);
@@ -20,7 +26,24 @@ void GraspBehavior::on_start(BehaviorContext& ctx) {
   if (const GraspPart* part = object->find_part(p_.part); part && type.holds)
     if (const std::string why = detail::cannot_hold(ctx.actor, *object, *part, p_.bimanual); !why.empty())
       return fail(ctx, OutcomeKind::CannotHold, why);
+  // A grasp with the palm on the part, from the side, draws the palm on
+  // first, the fingers still open and the thumb opened out of its way
+  // (beside the palm, it would be pushed into the part), then closes them
+  // round it. From above (a handle lying on a bench), the fingers close
+  // first, round the part down to the bench, then the palm comes on and
+  // they close the rest of the way (palm down first, they would meet the bench).
+  palm_first_ = type_.palm && !p_.bimanual && !palm_touches(ctx) && !detail::palm_faces_down(ctx, p_.side);
+  if (palm_first_) return open_thumb(ctx);
   close_fingers(ctx, p_.duration);
+}
+
+void GraspBehavior::open_thumb(BehaviorContext& ctx) {
+  Hand& hand = ctx.actor.hand(p_.side);
+  const HandPostures postures = hand_postures(*ctx.actor.body, p_.side, type_, hand.thumb_variant);
+  const std::vector<DofId>& thumb = hand.fingers[0]->dofs;
+  std::vector<double> open(postures.wide.begin(), postures.wide.begin() + thumb.size());
+  thumb_open_ = run(ctx, MoveJointsProgram::to("open " + hand.fingers[0]->name, thumb, open, kThumbOpening, priority::kGrasp));
+  phase_ = Phase::ThumbOpen;
 }
 
 namespace {
@@ -66,49 +89,44 @@ bool GraspBehavior::palm_touches(BehaviorContext& ctx) const {
   return false;
 }
 
-void GraspBehavior::on_update(BehaviorContext& ctx) {
+void GraspBehavior::draw_palm_in(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
+  // Along the palm's normal onto the part, 3 cm/s, no sensor deeper than the tolerance.
+  const Body& body = *ctx.actor.body;
+  const Eigen::Isometry3d wrist_from_tool = palm_frame(body, p_.side);
+  const Eigen::Isometry3d tool = ctx.actor.state->world_from_joint[hand.arm->tip] * wrist_from_tool;
+  const Eigen::Vector3d normal = detail::palm_normal(tool, p_.side);
+  // The gap the reach left, and 5 mm more (a part that is not where its
+  // primitive says, a mesh a little inside it).
+  const double reach = hand.palm_gap + 0.005;
+  auto palm_in = std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
+                                                   reach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand), object_);
+  palm_in->keep_off_neighbours(supports(ctx));
+  palm_in_ = run(ctx, std::move(palm_in));
+  phase_ = Phase::PalmIn;
+}
+
+void GraspBehavior::on_update(BehaviorContext& ctx) {
+  if (phase_ == Phase::ThumbOpen) {
+    if (ctx.actor.motor->program(thumb_open_)->running()) return;
+    return draw_palm_in(ctx);
+  }
   if (phase_ == Phase::PalmIn) {
     const auto* in = static_cast<const ApproachProgram*>(ctx.actor.motor->program(palm_in_));
     if (in->running()) return;
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "palm drawn %.1f mm onto the part%s, fingers closed again", 1000 * in->travelled(),
-                  in->status() == ProgramStatus::ReachedGoal ? "" : (" (" + in->reason() + ")").c_str());
-    set_detail(buf);
-    phase_ = Phase::Reclosing;
-    close_fingers(ctx, 0.5 * p_.duration);  // the rest of the way: the fingers are nearly there
+    set_detail(format_text("palm drawn %.1f mm onto the part%s, %s", 1000 * in->travelled(),
+                           in->status() == ProgramStatus::ReachedGoal ? "" : (" (" + in->reason() + ")").c_str(),
+                           palm_first_ ? "then the fingers closed" : "fingers closed again"));
+    phase_ = Phase::Closing;
+    // After the first closing, the fingers are nearly there.
+    close_fingers(ctx, palm_first_ ? p_.duration : 0.5 * p_.duration);
     return;
   }
-  if (phase_ != Phase::ThumbOpen)
-    for (const auto& [f, id] : fingers_)
-      if (ctx.actor.motor->program(id)->running()) return;
-  if (phase_ == Phase::Closing && type_.palm && !p_.bimanual && !palm_touches(ctx)) {
-    // The thumb beside the palm would be pushed into the part: it opens
-    // first, and closes again with the others once the palm is on.
-    const HandPostures postures = hand_postures(*ctx.actor.body, p_.side, type_, hand.thumb_variant);
-    const std::vector<DofId>& thumb = hand.fingers[0]->dofs;
-    thumb_open_ = run(ctx, MoveJointsProgram::to("open " + hand.fingers[0]->name, thumb,
-                                                 std::vector<double>(postures.wide.begin(), postures.wide.begin() + thumb.size()),
-                                                 0.2, priority::kGrasp));
-    phase_ = Phase::ThumbOpen;
-    return;
-  }
-  if (phase_ == Phase::ThumbOpen) {
-    if (ctx.actor.motor->program(thumb_open_)->running()) return;
-    // Draw the palm along its normal onto the part, 3 cm/s, no sensor deeper than the tolerance.
-    const Body& body = *ctx.actor.body;
-    const Eigen::Isometry3d wrist_from_tool = palm_frame(body, p_.side);
-    const Eigen::Isometry3d tool = ctx.actor.state->world_from_joint[hand.arm->tip] * wrist_from_tool;
-    const Eigen::Vector3d normal = (p_.side == 'l' ? -1.0 : 1.0) * tool.linear().col(0);
-    // The gap the reach left, and 5 mm more (a part that is not where its
-    // primitive says, a mesh a little inside it).
-    const double reach = hand.palm_gap + 0.005;
-    auto palm_in = std::make_unique<ApproachProgram>("palm onto " + p_.object, body, *hand.arm, wrist_from_tool, normal,
-                                                     reach, 0.03, ctx.actor.sensors(hand), detail::palm_sensor(hand), object_);
-    palm_in->keep_off_neighbours(supports(ctx));
-    palm_in_ = run(ctx, std::move(palm_in));
-    phase_ = Phase::PalmIn;
-    return;
+  for (const auto& [f, id] : fingers_)
+    if (ctx.actor.motor->program(id)->running()) return;
+  if (!palm_first_ && !reclosed_ && type_.palm && !p_.bimanual && !palm_touches(ctx)) {
+    reclosed_ = true;
+    return open_thumb(ctx);
   }
   finish(ctx);
 }
@@ -131,19 +149,29 @@ std::string cannot_hold(const Actor& actor, const SceneObject& object, const Gra
   return "'" + object.name + "' is " + choice.rule + " for one hand (" + why + "): take it with both hands";
 }
 
-namespace {
-
-// A hand's contacts are soft pads of skin over the finger's or palm's
-// tissue: each resists a twist about its normal (soft_finger_torsion). The
-// patch is taken as half the sensor's radius, 4-6 mm on an adult's
-// fingertip, where its pulp flattens under a firm grip.
-constexpr double kPatchShare = 0.5;
-
-double pad_torsion(const BehaviorContext& ctx, const SensorContact& c, const SceneObject& object) {
-  return soft_finger_torsion(object.friction, kPatchShare * ctx.world.sensor(c.sensor).radius);
+bool palm_faces_down(const BehaviorContext& ctx, char side) {
+  const Hand& hand = ctx.actor.hand(side);
+  const Eigen::Isometry3d tool = ctx.actor.state->world_from_joint[hand.arm->tip] * palm_frame(*ctx.actor.body, side);
+  return palm_normal(tool, side).y() < -kFacingDown;
 }
 
-}  // namespace
+WrenchContact pad_contact(const CollisionWorld& world, const SensorContact& c, const SceneObject& object) {
+  constexpr double kPatchShare = 0.5;
+  return {c.point, c.normal, object.friction, 8, soft_finger_torsion(object.friction, kPatchShare * world.sensor(c.sensor).radius)};
+}
+
+void DigitLimits::add(char side, int digit, int index) {
+  const auto [it, added] = of_.try_emplace({side, digit}, limits_.size());
+  if (added) limits_.push_back({{}, digit == 0 ? strength_.palm : strength_.digit});
+  limits_[it->second].contacts.push_back(index);
+}
+
+HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneObject& object) {
+  HoldingLoad load;
+  load.mass = object.mass;
+  load.centre_of_mass = world.object_pose(id) * object.local_bounds().center();
+  return load;
+}
 
 GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object_id, const std::string& part,
                          const GraspType& type, bool bimanual) {
@@ -157,7 +185,7 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
   for (const SensorContact& c : ctx.world.contacts()) {
     if (c.object != object_id || !is_hand_sensor(hand, c.sensor)) continue;
     const SensorDef& def = ctx.world.sensor(c.sensor);
-    record.contacts.push_back({def.name, ctx.actor.body->segment_name(def.joint), def.finger, c, pad_torsion(ctx, c, obj)});
+    record.contacts.push_back({def.name, ctx.actor.body->segment_name(def.joint), def.finger, c, pad_contact(ctx.world, c, obj).torsion});
     if (def.finger > 0 && std::find(record.touching_fingers.begin(), record.touching_fingers.end(), def.finger) ==
                               record.touching_fingers.end())
       record.touching_fingers.push_back(def.finger);
@@ -169,12 +197,22 @@ GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object
   // from there.
   const Eigen::Isometry3d pose = ctx.world.object_pose(object_id);
   const Eigen::AlignedBox3d local = obj.local_bounds();
-  // A two-handed grasp is judged on both hands' contacts together.
+  // A two-handed grasp is judged on both hands' contacts together; each
+  // digit's (and palm's) contacts share its strength.
+  DigitLimits limits(ctx.actor.body->measurements().hand_length);
   for (const SensorContact& c : ctx.world.contacts()) {
-    const bool mine = is_hand_sensor(hand, c.sensor);
-    if (c.object == object_id && (mine || bimanual))
-      record.wrench.push_back({c.point, c.normal, obj.friction, 8, pad_torsion(ctx, c, obj)});
+    if (c.object != object_id) continue;
+    const Hand* on = is_hand_sensor(hand, c.sensor) ? &hand : nullptr;
+    if (!on && bimanual) {
+      const Hand& other = ctx.actor.hand(hand.side == 'l' ? 'r' : 'l');
+      if (is_hand_sensor(other, c.sensor)) on = &other;
+    }
+    if (!on) continue;
+    limits.add(on->side, ctx.world.sensor(c.sensor).finger, static_cast<int>(record.wrench.size()));
+    record.wrench.push_back(pad_contact(ctx.world, c, obj));
   }
+  record.force_limits = limits.limits();
+  record.mass = obj.mass;
   record.centre_of_mass = pose * local.center();
   record.torque_scale = obj.max_radius();
   for (int f : type.active_fingers) record.active_fingers.push_back(f);
@@ -228,7 +266,24 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
                 "the hand closed with " + std::to_string(record.touching_fingers.size()) + " finger(s)" +
                     (palm ? " and the palm" : "") + " on '" + p_.object + "': not enough to hold it");
   }
-  if (type_.holds) detail::take_hold(ctx, hand, object_, p_.part, type_);  // pressed or pushed on: touching, not holding
+  if (type_.holds) {  // pressed or pushed on: touching, not holding
+    // Would the contacts hold it up? A two-handed grasp is judged once the
+    // other hand is on it too.
+    const SceneObject& object = ctx.scene.objects[object_];
+    const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
+    if (!object.fixed && !object.support && (!p_.bimanual || other.held == object_)) {
+      record.holding = check_holding(record.wrench, record.force_limits, detail::holding_load(ctx.world, object_, object));
+      if (!record.holding->holds) {
+        const std::string why = describe_holding(*record.holding, record.wrench.size(), p_.object);
+        if (ctx.grasps_must_hold) {
+          ctx.actor.grasps.push_back(record);
+          return fail(ctx, OutcomeKind::CannotHold, why);
+        }
+        set_detail((detail().empty() ? "" : detail() + "; ") + why + " (lifted all the same: slip=\"report\")");
+      }
+    }
+    detail::take_hold(ctx, hand, object_, p_.part, type_);
+  }
   ctx.actor.grasps.push_back(record);
   succeed(ctx);
 }

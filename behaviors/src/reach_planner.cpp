@@ -11,6 +11,7 @@
 #include <cassert>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -31,6 +32,7 @@ constexpr double kMaxStandoff = 0.03;  // m: farther, the fingers no longer reac
 constexpr double kMaxRise = 0.03;      // m a grasp pose may rise off a support it sinks into
 constexpr double kPalmStandoff = 0.005;  // m a palm grasp stands off at most in the first round
 constexpr int kStraightClosingSteps = 12;  // steps of the straight one
+
 
 // Checks postures of the hand against the scene without moving anything:
 // clear when no sensor is deeper than the tolerance in anything and none
@@ -148,6 +150,41 @@ class ClearanceCheck {
     return reached_fingers >= needed;
   }
 
+  /// Whether the contacts the grasp would make from the hand posture (q,
+  /// shape) hold the target up: the palm's where it is, and each active
+  /// finger's closed alone from there as the grasp closes it, to its end.
+  /// The weight alone (the push is the grasp's own check): a pose whose
+  /// contacts all push the part one way (fingers round the near half of a
+  /// jar, the thumb over its top) is not one to plan for.
+  bool predicted_to_hold(const Eigen::VectorXd& q, const std::vector<double>& shape,
+                         const std::vector<double>& closed, const GraspType& type) {
+    const SceneObject& object = ctx_.scene.objects[target_];
+    pose(q, shape);
+    std::vector<WrenchContact> contacts;
+    DigitLimits limits(ctx_.actor.body->measurements().hand_length);
+    const SensorId palm = detail::palm_sensor(hand_);
+    ctx_.world.query(std::span<const SensorId>(&palm, 1), scratch_, contacts_);
+    for (const SensorContact& c : contacts_)
+      if (c.object == target_) {
+        limits.add(hand_.side, 0, static_cast<int>(contacts.size()));
+        contacts.push_back(pad_contact(ctx_.world, c, object));
+      }
+    for (int f : type.active_fingers) {
+      (void)reaches_as_grasp(f, shape, closed, /*to_the_end=*/true);
+      for (const SensorContact& c : contacts_)
+        if (c.object == target_) {
+          limits.add(hand_.side, f, static_cast<int>(contacts.size()));
+          contacts.push_back(pad_contact(ctx_.world, c, object));
+        }
+      const Chain& chain = *hand_.fingers[f - 1];
+      const std::size_t first = detail::finger_first_dof(hand_, f);
+      for (std::size_t i = 0; i < chain.dofs.size(); ++i) scratch_.q[fingers_[first + i]] = shape[first + i];
+      update_subtree(*ctx_.actor.body, chain.joints.front(), scratch_);
+    }
+    last_q_.resize(0);
+    return holds_weight(contacts, limits.limits(), holding_load(ctx_.world, target_, object));
+  }
+
   /// Accept wraps that close on fewer than all their fingers (see closes_on_target).
   void relax(bool relaxed) { relaxed_ = relaxed; }
   /// The hand starts in the posture (q, finger_values): what it touches
@@ -240,7 +277,10 @@ class ClearanceCheck {
   // As the grasp closes it: FingerClosing, with the depths CloseFingerProgram
   // allows (kRestingShare of the tolerance; along the table it slides on,
   // the tolerance), stopped by touching a neighbour.
-  bool reaches_as_grasp(int f, const std::vector<double>& preshape, const std::vector<double>& closed) {
+  // `to_the_end`: on until every joint has stopped, with contacts_ what the
+  // finger touches there.
+  bool reaches_as_grasp(int f, const std::vector<double>& preshape, const std::vector<double>& closed,
+                        bool to_the_end = false) {
     const Body& body = *ctx_.actor.body;
     const Chain& chain = *hand_.fingers[f - 1];
     const std::size_t first = detail::finger_first_dof(hand_, f), count = chain.dofs.size();
@@ -270,7 +310,7 @@ class ClearanceCheck {
     const double step = ctx_.dt / GraspBehavior::Params{}.duration;
     std::vector<double> values(count);
     bool reached = false;
-    while (!reached && closing.advance(step, depth_at)) {
+    while ((!reached || to_the_end) && closing.advance(step, depth_at)) {
       closing.values(values);
       pose_finger(f, values);
       for (const SensorContact& c : contacts_) {
@@ -281,6 +321,10 @@ class ClearanceCheck {
           return false;  // a finger touching a neighbour would drag over it
         }
       }
+    }
+    if (to_the_end) {
+      closing.values(values);
+      pose_finger(f, values);
     }
     return reached;
   }
@@ -677,9 +721,15 @@ std::string ReachPlan::describe() const {
   return d;
 }
 
-ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
-                     const GraspPart& part, const GraspType& type, double approach_distance,
-                     std::optional<TrunkLean> only_trunk, TrunkUse trunk, bool may_turn) {
+namespace {
+
+// plan_reach's search; `foresee_hold`: only poses whose grasp would hold the
+// part up (ClearanceCheck::predicted_to_hold) for a part this hand lifts
+// alone; `slipping` counts the poses turned down for that alone.
+ReachPlan search_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
+                       const GraspPart& part, const GraspType& type, double approach_distance,
+                       std::optional<TrunkLean> only_trunk, TrunkUse trunk, bool may_turn, bool foresee_hold,
+                       int& slipping) {
   ReachPlan plan;
   const Body& body = *ctx.actor.body;
   const char side = hand.side;
@@ -702,6 +752,9 @@ ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& ha
   const std::vector<DofId> finger_dofs = detail::finger_dofs(hand);
   for (DofId d : finger_dofs) current.push_back(now.q[d]);
   ClearanceCheck check(ctx, now, hand, ctx.world.object_id(object.name));
+  // A grasp that lifts the part with this hand alone (a two-handed one,
+  // whose first reach may not turn, is judged on both hands' contacts).
+  const bool lifted_alone = foresee_hold && type.holds && !object.fixed && !object.support && may_turn;
   const bool flat_pinch = type.reference == GraspReference::Pinch && lower_than_fingertips(body, side, object, part);
   check.slide_on_supports(fingertips_slide(body, side, object, part, type));
   check.start_at(now.q, current);
@@ -969,6 +1022,31 @@ ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& ha
       // At a stand-off s (m, back along the approach) and raised by `rise`:
       // the first variant clear of the scene whose fingers close on the
       // part; whether the part itself was in the way of any variant.
+      // Whether the grasp from the pre-grasp posture q_pre (at `pre`) would
+      // hold the part up: a palm grasp opens the thumb and draws the palm
+      // along the approach onto the part (as far as the hand stays clear:
+      // all the way, half or not at all), then the fingers close. (From
+      // above they close first and again once the palm is on, ending about
+      // where this closing does.)
+      auto holds_from = [&](const Eigen::VectorXd& q_pre, const Eigen::Isometry3d& pre, const Variant& v) {
+        std::vector<double> shape = v.postures.preshape;
+        Eigen::VectorXd q_at = q_pre;
+        if (type.palm) {
+          const std::size_t thumb = hand.fingers[0]->dofs.size();
+          std::copy(v.postures.wide.begin(), v.postures.wide.begin() + thumb, shape.begin());
+          const double gap = (c.world_from_tool.translation() - pre.translation()).dot(c.approach) + type.palm_clearance;
+          for (double share : {1.0, 0.5}) {
+            Eigen::Isometry3d on = pre;
+            on.translation() += share * gap * c.approach;
+            Eigen::VectorXd q_on = q_pre;
+            if (ik.solve(state, on, q_on, start).converged() && check.clear(q_on, shape)) {
+              q_at = std::move(q_on);
+              break;
+            }
+          }
+        }
+        return check.predicted_to_hold(q_at, shape, v.postures.closed, type);
+      };
       auto attempt_at = [&](double standoff, double rise) {
         Attempt a;
         a.rise = rise;
@@ -999,7 +1077,10 @@ ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& ha
             if (b != ClearanceCheck::Blocker::None) continue;
             clear_somewhere = true;
             a.clear = true;
-            if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) a.variant = o * thumbs + t;
+            if (check.closes_on_target(a.q, v.postures.preshape, v.postures.closed, type)) {
+              if (!lifted_alone || holds_from(a.q, away, v)) a.variant = o * thumbs + t;
+              else ++slipping;
+            }
           }
           if (!in_way_here) break;
         }
@@ -1127,6 +1208,25 @@ ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& ha
   plan.path = std::move(path);
   plan.failure = best_reason;
   return plan;
+}
+
+}  // namespace
+
+// A pose whose grasp would hold first; where every one the search found
+// would let the part slip, the search again without that, so that the
+// grasp runs and says how it would slip (a task a hand cannot do is told
+// as such, not as a reach that found no way).
+ReachPlan plan_reach(BehaviorContext& ctx, const BodyState& from, const Hand& hand, const SceneObject& object,
+                     const GraspPart& part, const GraspType& type, double approach_distance,
+                     std::optional<TrunkLean> only_trunk, TrunkUse trunk, bool may_turn) {
+  int slipping = 0;
+  ReachPlan plan = search_reach(ctx, from, hand, object, part, type, approach_distance, only_trunk, trunk, may_turn,
+                                /*foresee_hold=*/true, slipping);
+  if (plan.found() || slipping == 0) return plan;
+  int ignored = 0;
+  ReachPlan any = search_reach(ctx, from, hand, object, part, type, approach_distance, only_trunk, trunk, may_turn,
+                               /*foresee_hold=*/false, ignored);
+  return any.found() ? any : plan;
 }
 
 }  // namespace prehend::detail

@@ -151,16 +151,15 @@ const std::vector<Eigen::Vector3d>& holding_directions() {
     std::vector<Eigen::Vector3d> d;
     for (int axis = 0; axis < 3; ++axis)
       for (double sign : {1.0, -1.0}) d.push_back(sign * Eigen::Vector3d::Unit(axis));
-    for (double x : {1.0, -1.0})
-      for (double y : {1.0, -1.0})
-        for (double z : {1.0, -1.0}) d.push_back(Eigen::Vector3d(x, y, z).normalized());
     return d;
   }();
   return directions;
 }
 
-HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
-                           const HoldingLoad& load) {
+namespace {
+
+void check_input(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
+                 const HoldingLoad& load) {
   for (const WrenchContact& c : contacts)
     if (!finite(c.position) || !finite(c.normal) || c.normal.norm() == 0.0 || !std::isfinite(c.mu) || c.mu < 0.0 ||
         !std::isfinite(c.torsion) || c.torsion < 0.0)
@@ -176,7 +175,26 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
   if (!std::isfinite(load.mass) || load.mass < 0.0 || !finite(load.centre_of_mass) || !finite(load.gravity) ||
       !std::isfinite(load.disturbance) || load.disturbance < 0.0)
     throw InputError("holding check: the load's mass, centre of mass, gravity or disturbance is invalid");
+}
 
+}  // namespace
+
+bool holds_weight(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
+                  const HoldingLoad& load) {
+  check_input(contacts, limits, load);
+  const double g = load.gravity.norm();
+  const double weight = load.mass * g;
+  if (contacts.empty() || weight <= 0.0) return false;
+  const Eigen::Vector3d up = -load.gravity / g;
+  ContactForceLp lp(contacts, load.centre_of_mass, limits, up);
+  Wrench balance = Wrench::Zero();
+  balance.head<3>() = weight * up;
+  return std::isfinite(lp.least_normal_force(balance));
+}
+
+HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
+                           const HoldingLoad& load) {
+  check_input(contacts, limits, load);
   HoldingCheck check;
   check.required_margin = load.disturbance;
   const double g = load.gravity.norm();
@@ -193,7 +211,7 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
   check.holds = std::isfinite(check.grip_force);
   if (!check.holds) check.grip_force = 0.0;
   for (const Eigen::Vector3d& u : holding_directions()) {
-    if (!check.holds) break;
+    if (!check.holds || load.disturbance == 0.0) break;
     // A push of the disturbance's size along u on the object: the contacts give weight - push.
     Wrench pushed = weight;
     pushed.head<3>() -= load.disturbance * check.weight * u;

@@ -78,7 +78,7 @@ class PlanParser {
     tinyxml2::XMLDocument doc;
     r_.parse(doc, text);
     const XMLElement* root = &r_.root(doc, "plan", kPlanFormatVersion);
-    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit", "camera", "grasp_config"});
+    r_.check_attributes(*root, {"version", "name", "scene", "human", "time_limit", "camera", "grasp_config", "slip"});
     if (auto config = r_.text(*root, "grasp_config")) {
       // Thresholds of the automatic grasp choice (assets/grasps/grasp_choice.xml documents them).
       const std::filesystem::path path = std::filesystem::path(base_dir_) / *config;
@@ -100,6 +100,12 @@ class PlanParser {
         r_.fail(*root, "camera must be one of front, side, hand, follow; got '" + *camera + "'");
       }
       plan.camera = *camera;
+    }
+    if (auto slip = r_.text(*root, "slip")) {
+      if (*slip != "fail" && *slip != "report")
+        r_.fail(*root, "slip must be 'fail' (a grasp that cannot hold its object fails) or 'report' (it lifts and "
+                       "the report says it would slip); got '" + *slip + "'");
+      plan.grasps_must_hold = *slip == "fail";
     }
     const std::string scene_file = r_.required_text(*root, "scene");
     const std::string scene_path = (std::filesystem::path(base_dir_) / scene_file).lexically_normal().string();
@@ -420,6 +426,9 @@ std::string plan_schema() {
        "      <xs:attribute name=\"time_limit\" type=\"quantity\"/>\n"
        "      <xs:attribute name=\"camera\" type=\"camera\"/>\n"
        "      <xs:attribute name=\"grasp_config\" type=\"xs:string\"/>\n"
+       "      <xs:attribute name=\"slip\">\n        <xs:simpleType><xs:restriction base=\"xs:string\">"
+       "<xs:enumeration value=\"fail\"/><xs:enumeration value=\"report\"/></xs:restriction></xs:simpleType>\n"
+       "      </xs:attribute>\n"
        "    </xs:complexType>\n  </xs:element>\n"
        "  <xs:simpleType name=\"camera\">\n    <xs:restriction base=\"xs:string\">\n";
   for (const std::string& c : camera_names()) x += "      <xs:enumeration value=\"" + c + "\"/>\n";

@@ -1,5 +1,6 @@
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "prehend/plans/run.h"
@@ -73,6 +74,22 @@ std::string report_json(const Plan& plan, const RunResult& r) {
                           {"depth", c.contact.depth},
                           {"model", c.torsion > 0.0 ? "soft" : "hard"},
                           {"torsion", c.torsion}});
+    if (g.holding) {
+      const HoldingCheck& h = *g.holding;
+      // Infinite figures (contacts in no force limit) are null in JSON.
+      auto newtons = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
+      j["holding"] = {{"holds", h.holds},
+                      {"mass", g.mass},
+                      {"centre_of_mass", vec(g.centre_of_mass)},
+                      {"weight_N", h.weight},
+                      {"capacity_N", newtons(h.capacity)},
+                      {"extra_load_N", newtons(h.extra_load)},
+                      {"margin", newtons(h.margin)},
+                      {"push_tried", h.required_margin},
+                      {"grip_force_N", h.grip_force}};
+    } else {
+      j["holding"] = nullptr;
+    }
     j["contacts"] = std::move(contacts);
     grasps.push_back(std::move(j));
   }
@@ -128,6 +145,11 @@ std::string report_summary(const Plan& plan, const RunResult& r) {
                   hand_name(g.side), g.type.c_str(), g.object.c_str(), g.part.c_str(), fingers.c_str(), g.contacts.size(),
                   g.force_closure ? "force closure" : "not force closure", g.epsilon);
     s += buf;
+    if (g.holding) {
+      s += "      (";
+      s += describe_holding(*g.holding, g.wrench.size(), g.object);
+      s += ")\n";
+    }
   }
   std::snprintf(buf, sizeof buf, "  max penetration %.2f mm (tolerance %.1f mm), joint-limit violations %d\n",
                 r.recording.max_penetration() * 1e3, plan.scene.tolerance * 1e3, r.recording.limit_violations(r.body));

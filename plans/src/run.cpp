@@ -268,7 +268,7 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
   };
   for (; tick < max_ticks && executor.root().status != BehaviorStatus::Done; ++tick) {
     const double t = tick * plan.dt;
-    BehaviorContext ctx{plan.scene, world, actor, t, plan.dt};
+    BehaviorContext ctx{plan.scene, world, actor, t, plan.dt, plan.grasps_must_hold};
     Clock::time_point t0 = options.profile ? Clock::now() : Clock::time_point{};
     // 1-2. The plan starts what is due; behaviours update and start or stop programs.
     executor.tick(executor.root(), ctx);
@@ -300,7 +300,7 @@ RunResult run_plan(const Plan& plan, const RunOptions& options) {
   result.simulated_time = tick * plan.dt;
   if (executor.root().status != BehaviorStatus::Done) {
     result.timed_out = true;
-    BehaviorContext ctx{plan.scene, world, actor, result.simulated_time, 0.0};
+    BehaviorContext ctx{plan.scene, world, actor, result.simulated_time, 0.0, plan.grasps_must_hold};
     executor.halt(executor.root(), ctx, "time limit of " + std::to_string(plan.time_limit) + " s reached");
   }
   executor.collect(executor.root(), plan.file, result.behaviors, result.failure);

@@ -148,7 +148,7 @@ TEST(GraspHolding, StrengthGrowsWithTheSquareOfHandLength) {
 }
 
 TEST(GraspHolding, EveryDirectionTriedIsAUnitVector) {
-  EXPECT_EQ(holding_directions().size(), 14u);
+  EXPECT_EQ(holding_directions().size(), 6u);
   for (const Vector3d& d : holding_directions()) EXPECT_NEAR(d.norm(), 1.0, 1e-12);
 }
 

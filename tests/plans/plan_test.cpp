@@ -359,12 +359,22 @@ INSTANTIATE_TEST_SUITE_P(Examples, EveryExample,
 TEST(Examples, ACoinAndAKeyArePinchedFromTheDesk) {
   for (const char* object : {"coin", "key"}) {
     SCOPED_TRACE(object);
-    const Plan plan = parse_plan(std::string("<plan version=\"1\" scene=\"../assets/scenes/desk_coin.xml\" time_limit=\"10s\">"
-                                        "<take object=\"") + object + "\" height=\"8cm\"/></plan>",
-                                 "t.xml", kExamples);
+    // Their pinch would slip (the fingertips meet the edges from above: a
+    // known gap, docs/grasp-quality.md): by default the take fails and says
+    // so; slip="report" lifts it all the same.
+    const std::string take = std::string("<take object=\"") + object + "\" height=\"8cm\"/></plan>";
+    const RunResult strict = run_plan(parse_plan(
+        "<plan version=\"1\" scene=\"../assets/scenes/desk_coin.xml\" time_limit=\"10s\">" + take, "t.xml", kExamples));
+    EXPECT_FALSE(strict.success);
+    EXPECT_NE(strict.failure.find("cannot hold: would slip: the "), std::string::npos) << strict.failure;
+    const Plan plan = parse_plan(
+        "<plan version=\"1\" scene=\"../assets/scenes/desk_coin.xml\" slip=\"report\" time_limit=\"10s\">" + take, "t.xml",
+        kExamples);
     const RunResult r = run_plan(plan);
     ASSERT_TRUE(r.success) << r.failure;
     ASSERT_EQ(r.grasps.size(), 1u);
+    ASSERT_TRUE(r.grasps[0].holding.has_value());
+    EXPECT_FALSE(r.grasps[0].holding->holds);
     EXPECT_EQ(r.grasps[0].type, "thumb-index-pinch") << "lying flat, pinched by its edges";
     EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));
     EXPECT_LE(r.recording.max_penetration(), plan.scene.tolerance + kBreachSlack);
@@ -388,11 +398,19 @@ TEST(Plans, OneHandCannotHoldTheLargeBoxTwoHandsDo) {
   EXPECT_TRUE(r.grasps.empty()) << "it never closed on the box";
   // Both hands take it, past the racket beside it: the two reaches plan
   // with the same trunk lean, so neither moves the other off its path.
-  const Plan both = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" time_limit=\"10s\">"
+  // The two hands' fingertips on its sides hold its 6 kg (a known gap:
+  // without the palms on, not a push of a fifth of it as well), so with
+  // slip="report" they lift it.
+  const Plan both = parse_plan("<plan version=\"1\" scene=\"../assets/scenes/workshop.xml\" slip=\"report\" time_limit=\"10s\">"
                                "<take object=\"large_box\" hand=\"both\"/></plan>",
                                "t.xml", kExamples);
   const RunResult b = run_plan(both);
   EXPECT_TRUE(b.success) << b.failure;
+  ASSERT_EQ(b.grasps.size(), 2u);
+  const GraspRecord& second = b.grasps[0].holding ? b.grasps[0] : b.grasps[1];
+  ASSERT_TRUE(second.holding.has_value()) << "judged once both hands are on";
+  EXPECT_GE(second.holding->capacity, second.holding->weight);
+  EXPECT_GT(second.wrench.size(), b.grasps[0].contacts.size()) << "both hands' contacts";
   EXPECT_LE(b.recording.max_penetration(), both.scene.tolerance + kBreachSlack);
 }
 
@@ -593,9 +611,19 @@ TEST(Examples, TakeTheHammerByItsHandle) {
   EXPECT_NEAR(lifted, 0.10, 0.01);
   // The automatic choice: a power grasp (0.6 kg) round a 30 mm handle.
   EXPECT_EQ(g.type, "small-diameter-wrap");
-  // The pre-shape at the handle's centre meets the handle (the thenar): the
-  // dichotomy search (paper 001 §4.3) stands the palm off by the least that
-  // clears it, to 1 mm, not by a fixed step.
+  // Its contacts hold it, with a push of a fifth of its weight any way.
+  ASSERT_TRUE(g.holding.has_value());
+  EXPECT_TRUE(g.holding->holds);
+  EXPECT_GT(g.holding->margin, g.holding->required_margin);
+}
+
+// Where the pre-shape at the part meets the part (the thenar against the
+// can), the dichotomy search (paper 001 §4.3) stands the palm off by the
+// least that clears it, to 1 mm, not by a fixed step.
+TEST(Plans, AStandOffIsTheLeastThatClearsThePart) {
+  const Plan plan = load_plan(std::string(PREHEND_SOURCE_DIR) + "/tests/scenarios/plans/position_right_wide_48cm.xml");
+  const RunResult r = run_plan(plan);
+  ASSERT_TRUE(r.success) << r.failure;
   std::string reach_detail;
   for (const auto& b : r.behaviors)
     if (b.type == "reach") reach_detail = b.detail;
@@ -611,6 +639,11 @@ TEST(Examples, PinchThePen) {
   const RunResult r = run_plan(plan);
   ASSERT_TRUE(r.success) << r.failure;
   ASSERT_EQ(r.grasps.size(), 1u);
+  // A known gap (the example says so, with slip="report"): the pads meet the
+  // barrel above its middle and apart along it, and would let it slip.
+  ASSERT_TRUE(r.grasps[0].holding.has_value());
+  EXPECT_FALSE(r.grasps[0].holding->holds);
+  EXPECT_FALSE(plan.grasps_must_hold);
   EXPECT_EQ(r.grasps[0].type, "thumb-index-pinch");
   EXPECT_EQ(r.grasps[0].touching_fingers, (std::vector<int>{1, 2}));  // thumb and index only
   for (const GraspContact& c : r.grasps[0].contacts) EXPECT_NE(c.finger, 0) << "the palm must not touch in a pinch";

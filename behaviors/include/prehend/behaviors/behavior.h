@@ -15,6 +15,7 @@
 
 #include "prehend/behaviors/outcome.h"
 #include "prehend/engine/collision_world.h"
+#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/grasp_quality.h"
 #include "prehend/engine/scene.h"
 #include "prehend/motor/motor_control.h"
@@ -46,6 +47,13 @@ struct GraspRecord {
   double torque_scale = 1.0;
   bool force_closure = false;
   double epsilon = 0.0, volume = 0.0;
+  /// Each digit's and palm's contacts in `wrench` with its strength
+  /// (grip_strength of the hand), the object's mass, and whether they hold
+  /// it (grasp_holding.h): checked when the grasp is to lift the object;
+  /// a two-handed one once both hands are on it.
+  std::vector<ForceLimit> force_limits;
+  double mass = 0.0;
+  std::optional<HoldingCheck> holding;
 };
 
 /// One hand of an actor, and what it holds.
@@ -99,6 +107,9 @@ struct BehaviorContext {
   Actor& actor;
   double time;  ///< s, start of this tick
   double dt;    ///< s
+  /// A grasp that cannot hold what it lifts fails (else it lifts it and its
+  /// record says it would slip): the plan's slip attribute.
+  bool grasps_must_hold = true;
   MotorContext motor() const { return {*actor.body, *actor.state, world, time, dt}; }
 };
 

@@ -68,6 +68,8 @@ class GraspBehavior : public Behavior {
   void on_update(BehaviorContext& ctx) override;
   void close_fingers(BehaviorContext& ctx, double duration);
   bool palm_touches(BehaviorContext& ctx) const;
+  void open_thumb(BehaviorContext& ctx);
+  void draw_palm_in(BehaviorContext& ctx);
   void finish(BehaviorContext& ctx);
   Params p_;
   GraspType type_;
@@ -75,8 +77,9 @@ class GraspBehavior : public Behavior {
   std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
   // A wrap whose fingers stopped with the palm off the part draws the palm
   // onto it (the part pulled into the hand), then closes the fingers again.
-  enum class Phase { Closing, ThumbOpen, PalmIn, Reclosing } phase_ = Phase::Closing;
+  enum class Phase { ThumbOpen, PalmIn, Closing } phase_ = Phase::Closing;
   ProgramId palm_in_ = -1, thumb_open_ = -1;
+  bool palm_first_ = false, reclosed_ = false;
 };
 
 /// Grasps with a posture generated from point pairs (paper 002 §4): the palm

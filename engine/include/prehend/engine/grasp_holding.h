@@ -62,9 +62,11 @@ struct HoldingCheck {
   Eigen::Vector3d weakest = Eigen::Vector3d::Zero();
 };
 
-/// The pushes tried: the 6 axis directions and the 8 diagonals. The set of
-/// loads a grasp holds is convex, so holding these pushes holds every push
-/// in their hull, which contains a ball of 0.81 of their size.
+/// The pushes tried: up, down and the four ways sideways (the world's axes).
+/// The set of loads a grasp holds is convex, so holding these pushes holds
+/// every push in their hull, which contains a ball of 1/sqrt(3) of their size
+/// (with the 8 diagonals too, 0.81: measured 0.2 ms more for 8 contacts,
+/// and no grasp of the scenario suite decided otherwise).
 const std::vector<Eigen::Vector3d>& holding_directions();
 
 /// Whether the contacts hold the load with forces within the limits (a
@@ -73,6 +75,11 @@ const std::vector<Eigen::Vector3d>& holding_directions();
 /// No contacts or no mass: not held, zeros.
 HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
                            const HoldingLoad& load);
+
+/// Whether the contacts hold the load's weight alone (no push): one LP,
+/// for a planner weighing many grasps (check_holding's `grip_force > 0`).
+bool holds_weight(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
+                  const HoldingLoad& load);
 
 /// "holds its 1.96 N with a grip of 3.6 N, and could hold 440 N more" or
 /// "would slip: the 2 contacts on 'weight' can hold at most 31 N of the

@@ -68,6 +68,10 @@ struct Plan {
   double time_limit = 60.0;  ///< s
   double dt = 1.0 / 120.0;   ///< s
   std::string camera;        ///< the plan's choice of camera for rendering (draw_list.h camera_names()); empty: front
+  /// slip="fail" (the default): a grasp whose contacts cannot hold its
+  /// object up fails; slip="report": it lifts it, and the report says it
+  /// would slip (an animation wanted all the same).
+  bool grasps_must_hold = true;
   PlanNode root;             ///< a sequence holding the plan's top-level nodes
 };
 
