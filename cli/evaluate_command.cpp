@@ -1,15 +1,20 @@
 // prehend evaluate CONTACTS.json: force closure, epsilon and volume of a set
-// of contacts, in the L1 or the L-infinity wrench space (docs/grasp-quality.md).
+// of contacts, in the L1 or the L-infinity wrench space, and, given the
+// object's mass, whether they hold it (docs/grasp-quality.md).
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <map>
+#include <utility>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "prehend/engine/anthropometry.h"
 #include "prehend/engine/error.h"
+#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/grasp_quality.h"
 
 namespace prehend::cli {
@@ -52,7 +57,27 @@ int evaluate(const std::string& file) {
   }
   if (!doc.contains("contacts") || !doc["contacts"].is_array())
     throw InputError(SourceLocation{file, 0}, "'contacts' must be an array");
+  // With "mass" (kg): the holding check, each contact on a "digit" (0 the
+  // palm, 1 the thumb ... 5 the little finger) of a "hand" ("right", the
+  // default, or "left"), whose strength follows "hand_length" (m).
+  const bool holding = doc.contains("mass");
+  auto number = [&](const char* key, double fallback, bool positive) {
+    if (!doc.contains(key)) return fallback;
+    const json& v = doc[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || (positive ? !(v.get<double>() > 0.0) : v.get<double>() < 0.0))
+      throw InputError(SourceLocation{file, 0}, std::string("'") + key + "' must be a " + (positive ? "positive" : "non-negative") +
+                                                  " number");
+    return v.get<double>();
+  };
+  HoldingLoad load;
+  load.centre_of_mass = com;
+  load.mass = number("mass", 0.0, true);
+  load.disturbance = number("disturbance", load.disturbance, false);
+  const double hand_length = number("hand_length", kReferenceHandLength, true);
   std::vector<WrenchContact> contacts;
+  std::map<std::pair<std::string, int>, std::size_t> limit_of;
+  std::vector<ForceLimit> limits;
+  const GripStrength strength = grip_strength(hand_length);
   int k = 0;
   for (const json& c : doc["contacts"]) {
     const std::string at = "contacts[" + std::to_string(k++) + "]";
@@ -74,6 +99,17 @@ int evaluate(const std::string& file) {
       w.torsion = soft_finger_torsion(w.mu, radius.get<double>());
     }
     w.normal.normalize();
+    if (holding) {
+      const json digit = c.value("digit", json());
+      if (!digit.is_number_integer() || digit.get<int>() < 0 || digit.get<int>() > 5)
+        throw InputError(SourceLocation{file, 0}, at + ": with a 'mass', each contact needs a 'digit' from 0 (the palm) to 5");
+      const json hand = c.value("hand", json("right"));
+      if (!hand.is_string() || (hand != "right" && hand != "left"))
+        throw InputError(SourceLocation{file, 0}, at + ".hand must be \"right\" or \"left\"");
+      const auto [it, added] = limit_of.try_emplace({hand.get<std::string>(), digit.get<int>()}, limits.size());
+      if (added) limits.push_back({{}, digit.get<int>() == 0 ? strength.palm : strength.digit});
+      limits[it->second].contacts.push_back(static_cast<int>(contacts.size()));
+    }
     contacts.push_back(w);
   }
   // Torque scale: a value, the largest distance of given vertices, or of the contacts, from the centre of mass.
@@ -102,6 +138,14 @@ int evaluate(const std::string& file) {
   }
   nlohmann::ordered_json out{{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", nullptr}};
   if (options.volume) out["volume"] = q.volume;
+  if (holding) {
+    const HoldingCheck h = check_holding(contacts, limits, load);
+    auto newtons = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+    out["holding"] = {{"holds", h.holds},         {"weight_N", h.weight},           {"capacity_N", newtons(h.capacity)},
+                      {"extra_load_N", newtons(h.extra_load)}, {"margin", newtons(h.margin)}, {"push_tried", h.required_margin},
+                      {"grip_force_N", h.grip_force}};
+    out["holding_summary"] = describe_holding(h, contacts.size(), "the object");
+  }
   std::cout << out.dump() << "\n";
   return 0;
 }

@@ -1,5 +1,6 @@
 // prehend sweep: the same grasp over hand sizes and products (paper 002 §6).
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "prehend/engine/text_format.h"
 #include "prehend/engine/error.h"
 #include "prehend/engine/recording.h"
 #include "prehend/plans/sweep.h"
@@ -80,12 +82,15 @@ Action add_sweep_command(CLI::App& app) {
     write_file_atomically((dir / "sweep.csv").string(), sweep_csv(cells));
     write_file_atomically((dir / "sweep.svg").string(), sweep_svg(cells));
     if (!o->quiet) {
-      std::printf("%-10s %-14s %-9s %-6s %-9s %s\n", "hand (mm)", "product", "fingers", "FC", "epsilon", "outcome");
+      std::printf("%-10s %-14s %-9s %-6s %-9s %-6s %-8s %s\n", "hand (mm)", "product", "fingers", "FC", "epsilon", "holds",
+                  "margin", "outcome");
       for (const SweepCell& cell : cells) {
         std::string fingers;
         for (int f : cell.touching_fingers) fingers += std::to_string(f);
-        std::printf("%-10.0f %-14s %-9s %-6s %-9.4f %s\n", cell.hand_length * 1000, cell.product.name.c_str(),
-                    fingers.c_str(), cell.force_closure ? "yes" : "no", cell.epsilon, cell.outcome.c_str());
+        const std::string margin = std::isfinite(cell.margin) ? format_text("%.2f", cell.margin) : "-";
+        std::printf("%-10.0f %-14s %-9s %-6s %-9.4f %-6s %-8s %s\n", cell.hand_length * 1000, cell.product.name.c_str(),
+                    fingers.c_str(), cell.force_closure ? "yes" : "no", cell.epsilon, cell.holds ? "yes" : "no",
+                    margin.c_str(), cell.outcome.c_str());
       }
       std::printf("  wrote %s, %s and %zu scenes in %s\n", (dir / "sweep.csv").string().c_str(),
                   (dir / "sweep.svg").string().c_str(), cells.size(), s.scene_dir.c_str());

@@ -46,7 +46,8 @@ std::string cell_scene(const SweepCell& c, double friction) {
 
 void run_cell(SweepCell& c, const std::string& grasp_type, const std::string& dir) {
   const std::string name = std::filesystem::path(c.scene_file).filename().string();
-  const std::string plan_xml = "<plan version=\"1\" name=\"sweep\" scene=\"" + name + "\" time_limit=\"6s\">\n"
+  // (slip="report": every cell rates its grasp, holding or not.)
+  const std::string plan_xml = "<plan version=\"1\" name=\"sweep\" scene=\"" + name + "\" slip=\"report\" time_limit=\"6s\">\n"
                                "  <reach object=\"product\" hand=\"right\" type=\"" + grasp_type + "\"/>\n"
                                "  <grasp object=\"product\" hand=\"right\" type=\"" + grasp_type + "\"/>\n"
                                "</plan>\n";
@@ -68,6 +69,11 @@ void run_cell(SweepCell& c, const std::string& grasp_type, const std::string& di
     c.volume = g.volume;
     c.touching_fingers = g.touching_fingers;
     c.grasp_type = g.type;  // the one chosen, when the sweep asked for "auto"
+    if (g.holding) {
+      c.holds = g.holding->holds;
+      c.margin = g.holding->margin;
+      c.grip_force = g.holding->grip_force;
+    }
   }
 }
 
@@ -136,7 +142,9 @@ std::vector<SweepCell> run_sweep(const SweepOptions& o) {
 }
 
 std::string sweep_csv(const std::vector<SweepCell>& cells) {
-  std::string out = "hand_length_m,hand_breadth_m,stature_m,product,shape,dimension_mm,grasp_type,outcome,force_closure,epsilon,volume,fingers\n";
+  std::string out =
+      "hand_length_m,hand_breadth_m,stature_m,product,shape,dimension_mm,grasp_type,outcome,force_closure,epsilon,volume,fingers,"
+      "holds,margin,grip_force_N\n";
   for (const SweepCell& c : cells) {
     std::string fingers;
     for (int f : c.touching_fingers) {
@@ -150,7 +158,11 @@ std::string sweep_csv(const std::vector<SweepCell>& cells) {
                   c.product.name.c_str(), c.product.shape.c_str(), c.product.dimension * 1000, c.grasp_type.c_str());
     out += buf;
     out += "\"" + outcome + "\",";
-    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6g,%s\n", c.force_closure ? 1 : 0, c.epsilon, c.volume, fingers.c_str());
+    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6g,%s,", c.force_closure ? 1 : 0, c.epsilon, c.volume, fingers.c_str());
+    out += buf;
+    // The margin is the weight it could carry more, in weights (empty: no bound, or not checked).
+    const std::string margin = std::isfinite(c.margin) ? format_text("%.4f", c.margin) : "";
+    std::snprintf(buf, sizeof buf, "%d,%s,%.3f\n", c.holds ? 1 : 0, margin.c_str(), c.grip_force);
     out += buf;
   }
   return out;

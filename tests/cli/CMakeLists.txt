@@ -68,6 +68,10 @@ endif()
 prehend_cli_test(evaluate_cube 0 "\"force_closure\":true,\"epsilon\":0.44721359" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/cube_frictionless.json)
 prehend_cli_test(evaluate_antipodal 0 "\"force_closure\":false,\"epsilon\":0.0" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/antipodal.json)
 prehend_cli_test(evaluate_soft_pinch 0 "\"force_closure\":true" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/pinch_soft.json)
+# Two flat palms (410 N each, mu 0.5) hold at most 2 mu F = 410 N; two
+# fingertips pinching 20 kg hold 66 N of its 196 N, though force-closed.
+prehend_cli_test(evaluate_palms_box 0 "\"holds\":true,\"weight_N\":49.05[0-9]*,\"capacity_N\":410.0," evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/palms_box.json)
+prehend_cli_test(evaluate_heavy_pinch 0 "\"force_closure\":true.*would slip: the 2 contacts on 'the object' can hold at most 66 N of the 196 N it weighs" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/pinch_heavy.json)
 prehend_cli_test(evaluate_missing 2 "error: .*nope.json: cannot open the contacts file" evaluate nope.json)
 
 # Outputs of the take-the-glass run (cli.run_take_glass writes them): the

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 
 #include "prehend/engine/error.h"
@@ -47,9 +49,17 @@ TEST(Sweep, EveryCellIsARunOnItsOwnScene) {
     EXPECT_TRUE(c.success) << c.outcome;
     EXPECT_GE(c.touching_fingers.size(), 3u);
     EXPECT_EQ(c.force_closure, c.epsilon > 0.0);
+    // And checked for holding the product: a margin for every cell, a grip wherever it holds.
+    EXPECT_FALSE(std::isnan(c.margin));
+    EXPECT_EQ(c.holds, c.margin >= 0.2);
+    if (c.holds) {
+      EXPECT_GT(c.grip_force, 0.0);
+    }
   }
   const std::string csv = sweep_csv(cells);
-  EXPECT_EQ(csv.rfind("hand_length_m,hand_breadth_m,stature_m,product,shape,dimension_mm,grasp_type,outcome,force_closure,epsilon,volume,fingers\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("hand_length_m,hand_breadth_m,stature_m,product,shape,dimension_mm,grasp_type,outcome,force_closure,epsilon,volume,fingers,"
+                      "holds,margin,grip_force_N\n", 0),
+            0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   EXPECT_NE(csv.find("0.1700,0.0787,1.574,cylinder_60,cylinder,60.0,medium-wrap,\"success\","), std::string::npos) << csv;
   const std::string svg = sweep_svg(cells);
@@ -66,6 +76,7 @@ TEST(Sweep, ThreadsDoNotChangeTheResults) {
     EXPECT_EQ(one[i].epsilon, two[i].epsilon) << i;
     EXPECT_EQ(one[i].volume, two[i].volume) << i;
     EXPECT_EQ(one[i].touching_fingers, two[i].touching_fingers) << i;
+    EXPECT_EQ(one[i].margin, two[i].margin) << i;
   }
   fs::remove_all(small(1).scene_dir);
   fs::remove_all(small(2).scene_dir);

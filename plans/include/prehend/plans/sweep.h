@@ -8,6 +8,7 @@
 // proportions). Cells run in parallel on `jobs` threads; the results do
 // not depend on the number of threads.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct SweepCell {
   bool force_closure = false;
   double epsilon = 0, volume = 0;
   std::vector<int> touching_fingers;
+  /// Whether the grasp holds the product (grasp_holding.h), the weight it
+  /// could carry more, in weights (NaN: not checked), and the least grip (N).
+  bool holds = false;
+  double margin = std::numeric_limits<double>::quiet_NaN();
+  double grip_force = 0.0;
   std::string scene_file;
 };
 
