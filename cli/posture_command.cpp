@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "prehend/behaviors/grasp_types.h"
 #include "prehend/behaviors/posture_generation.h"
 #include "prehend/engine/anthropometry.h"
+#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/grasp_quality.h"
 #include "prehend/engine/hand_sensors.h"
 #include "prehend/engine/recording.h"
@@ -81,14 +83,22 @@ Action add_posture_command(CLI::App& app) {
     const SensorId left = world.add_sensors(0, hand_sensor_layout(body, 'l'));
     const GeneratedPosture g = generate_grasp_posture(body, state, world, req.side == 'l' ? left : right, scene, req);
 
+    // The hand's contacts as soft pads, each digit with its strength, as a run judges them.
     std::vector<WrenchContact> wrench;
-    for (const SensorContact& s : g.contacts) wrench.push_back({s.point, s.normal, product->friction, 8});
+    DigitLimits limits(body.measurements().hand_length);
+    for (const SensorContact& s : g.contacts) {
+      limits.add(req.side, world.sensor(s.sensor).finger, static_cast<int>(wrench.size()));
+      wrench.push_back(pad_contact(world, s, *product));
+    }
     const Eigen::Vector3d com = product->world_from_object * product->local_bounds().center();
     const GraspQuality q = evaluate_grasp(wrench, com, product->max_radius());
+    const ObjectId product_id = world.object_id(o->object);
+    const HoldingCheck holding = check_holding(wrench, limits.limits(), holding_load(world, product_id, *product));
 
     std::printf("%s: %s (%s)\n", o->object.c_str(), to_string(g.outcome), g.reason.c_str());
-    std::printf("  %zu contacts, %s (epsilon %.4f, volume %.3g)\n", g.contacts.size(),
-                q.force_closure ? "force closure" : "not force closure", q.epsilon, q.volume);
+    std::printf("  %zu contacts, %s (epsilon %.4f, volume %.3g); %s\n", g.contacts.size(),
+                q.force_closure ? "force closure" : "not force closure", q.epsilon, q.volume,
+                describe_holding(holding, wrench.size(), o->object).c_str());
     if (!o->out.empty()) {
       nlohmann::ordered_json j;
       j["object"] = o->object;
@@ -109,6 +119,10 @@ Action add_posture_command(CLI::App& app) {
                       {"depth_m", rounded(s.depth)}});
       j["contacts"] = cs;
       j["quality"] = {{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", q.volume}};
+      auto newtons = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+      j["holding"] = {{"holds", holding.holds},         {"weight_N", holding.weight},
+                      {"capacity_N", newtons(holding.capacity)}, {"extra_load_N", newtons(holding.extra_load)},
+                      {"margin", newtons(holding.margin)},       {"grip_force_N", holding.grip_force}};
       const std::filesystem::path dir(o->out);
       std::filesystem::create_directories(dir);
       write_file_atomically((dir / "posture.json").string(), j.dump(2) + "\n");

@@ -155,24 +155,6 @@ bool palm_faces_down(const BehaviorContext& ctx, char side) {
   return palm_normal(tool, side).y() < -kFacingDown;
 }
 
-WrenchContact pad_contact(const CollisionWorld& world, const SensorContact& c, const SceneObject& object) {
-  constexpr double kPatchShare = 0.5;
-  return {c.point, c.normal, object.friction, 8, soft_finger_torsion(object.friction, kPatchShare * world.sensor(c.sensor).radius)};
-}
-
-void DigitLimits::add(char side, int digit, int index) {
-  const auto [it, added] = of_.try_emplace({side, digit}, limits_.size());
-  if (added) limits_.push_back({{}, digit == 0 ? strength_.palm : strength_.digit});
-  limits_[it->second].contacts.push_back(index);
-}
-
-HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneObject& object) {
-  HoldingLoad load;
-  load.mass = object.mass;
-  load.centre_of_mass = world.object_pose(id) * object.local_bounds().center();
-  return load;
-}
-
 GraspRecord grasp_record(BehaviorContext& ctx, const Hand& hand, ObjectId object_id, const std::string& part,
                          const GraspType& type, bool bimanual) {
   GraspRecord record;
@@ -272,7 +254,7 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
     const SceneObject& object = ctx.scene.objects[object_];
     const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
     if (!object.fixed && !object.support && (!p_.bimanual || other.held == object_)) {
-      record.holding = check_holding(record.wrench, record.force_limits, detail::holding_load(ctx.world, object_, object));
+      record.holding = check_holding(record.wrench, record.force_limits, holding_load(ctx.world, object_, object));
       if (!record.holding->holds) {
         const std::string why = describe_holding(*record.holding, record.wrench.size(), p_.object);
         if (ctx.grasps_must_hold) {

@@ -130,31 +130,6 @@ inline constexpr double kFacingDown = 0.7;
 /// Whether the hand's palm faces down now.
 bool palm_faces_down(const BehaviorContext& ctx, char side);
 
-/// A hand's contact as the wrench space and the holding check take it: a
-/// soft pad of skin over the finger's or palm's tissue, which resists a twist
-/// about its normal (soft_finger_torsion) over a patch of half the sensor's
-/// radius (4-6 mm on an adult's fingertip, where its pulp flattens under a
-/// firm grip), with the object's friction.
-WrenchContact pad_contact(const CollisionWorld& world, const SensorContact& c, const SceneObject& object);
-
-/// The force limits of a grasp's contacts: those of one digit (or palm) of
-/// one hand share its strength (grip_strength).
-class DigitLimits {
- public:
-  explicit DigitLimits(double hand_length) : strength_(grip_strength(hand_length)) {}
-  /// Contact `index` is on `digit` (0 the palm, 1 the thumb ... 5) of hand `side`.
-  void add(char side, int digit, int index);
-  const std::vector<ForceLimit>& limits() const { return limits_; }
-
- private:
-  GripStrength strength_;
-  std::vector<ForceLimit> limits_;
-  std::map<std::pair<char, int>, std::size_t> of_;
-};
-
-/// What a grasp of `object` lifts: its mass at the centre of its bounds.
-HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneObject& object);
-
 /// Attaches the object to the hand and holds the fingers where they are.
 void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object, const std::string& part, const GraspType& type);
 

@@ -141,7 +141,27 @@ bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 }  // namespace
 
+WrenchContact pad_contact(const CollisionWorld& world, const SensorContact& c, const SceneObject& object) {
+  constexpr double kPatchShare = 0.5;  // of the sensor's radius
+  return {c.point, c.normal, object.friction, 8, soft_finger_torsion(object.friction, kPatchShare * world.sensor(c.sensor).radius)};
+}
+
+void DigitLimits::add(char side, int digit, int index) {
+  const auto [it, added] = of_.try_emplace({side, digit}, limits_.size());
+  if (added) limits_.push_back({{}, digit == 0 ? strength_.palm : strength_.digit});
+  limits_[it->second].contacts.push_back(index);
+}
+
+HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneObject& object) {
+  HoldingLoad load;
+  load.mass = object.mass;
+  load.centre_of_mass = world.object_pose(id) * object.local_bounds().center();
+  return load;
+}
+
 GripStrength grip_strength(double hand_length) {
+  if (!std::isfinite(hand_length) || !(hand_length > 0.0))
+    throw InputError("grip strength: the hand length must be a positive length, got " + format_text("%g", hand_length));
   const double scale = std::pow(hand_length / kReferenceHandLength, 2);
   return {kReferenceTipPinch * scale, kReferenceGrip * scale};
 }

@@ -104,7 +104,7 @@ prehend_cli_test(sweep_small 0 "hand \\(mm\\) +product.*170 +cylinder_60 .*200 +
 prehend_cli_test(sweep_bad_product 2 "error: --product must be cylinder:MM, prism:MM \\(5 .. 400 mm\\) or paper, got 'cone:50'" sweep --out ${CMAKE_CURRENT_BINARY_DIR}/out_sweep_bad --product cone:50)
 
 # Grasp posture from point pairs (paper 002 §4): success on the glass, and a bad finger.
-prehend_cli_test(posture_glass 0 "glass: success \\(finger 2 on its target.*force closure.*wrote .*posture.json" posture
+prehend_cli_test(posture_glass 0 "glass: success \\(finger 2 on its target.*force closure.*holds its 2.45 N.*wrote .*posture.json" posture
   --scene ${PROJECT_SOURCE_DIR}/assets/scenes/kitchen.xml --object glass --palm-target=-0.2135,0.96,0.30
   --finger index --finger-target=-0.151,0.98,0.3168 --out ${CMAKE_CURRENT_BINARY_DIR}/out_posture)
 prehend_cli_test(posture_bad_finger 2 "unknown finger 'toe'" posture

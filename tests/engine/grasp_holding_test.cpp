@@ -161,6 +161,7 @@ TEST(GraspHolding, BadInputIsAnInputError) {
   EXPECT_THROW(check_holding(g.contacts, {{{0}, -1.0}}, load_of(1.0)), InputError);
   EXPECT_THROW(check_holding(g.contacts, {}, load_of(nan)), InputError);
   EXPECT_FALSE(check_holding({}, {}, load_of(1.0)).holds);
+  EXPECT_THROW(grip_strength(0.0), InputError);  // an unresolved hand size is not a weak hand
 }
 
 }  // namespace

@@ -9,10 +9,14 @@
 
 #include <Eigen/Core>
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "prehend/engine/collision_world.h"
 #include "prehend/engine/grasp_quality.h"
+#include "prehend/engine/scene.h"
 
 namespace prehend {
 
@@ -34,6 +38,28 @@ struct GripStrength {
   double palm;   ///< N, the palm's contacts together
 };
 GripStrength grip_strength(double hand_length);
+
+/// The force limits of a grasp's contacts: those on one digit (or the
+/// palm) of one hand share its strength.
+class DigitLimits {
+ public:
+  explicit DigitLimits(double hand_length) : strength_(grip_strength(hand_length)) {}
+  /// Contact `index` is on `digit` (0 the palm, 1 the thumb ... 5) of hand `side`.
+  void add(char side, int digit, int index);
+  const std::vector<ForceLimit>& limits() const { return limits_; }
+
+ private:
+  GripStrength strength_;
+  std::vector<ForceLimit> limits_;
+  std::map<std::pair<char, int>, std::size_t> of_;
+};
+
+/// A hand sensor's contact as the wrench space and the holding check take
+/// it: a soft pad of skin over the finger's or palm's tissue, which resists
+/// a twist about its normal (soft_finger_torsion) over a patch of half the
+/// sensor's radius (4-6 mm on an adult's fingertip, where its pulp flattens
+/// under a firm grip), with the object's friction.
+WrenchContact pad_contact(const CollisionWorld& world, const SensorContact& c, const SceneObject& object);
 
 /// What is to be held, and how hard it may be pushed.
 struct HoldingLoad {
@@ -75,6 +101,9 @@ const std::vector<Eigen::Vector3d>& holding_directions();
 /// No contacts or no mass: not held, zeros.
 HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
                            const HoldingLoad& load);
+
+/// What a grasp of `object` (its id in `world`) lifts: its mass at the centre of its bounds.
+HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneObject& object);
 
 /// Whether the contacts hold the load's weight alone (no push): one LP,
 /// for a planner weighing many grasps (check_holding's `grip_force > 0`).
