@@ -59,9 +59,9 @@ struct QhullAnswer {
 /// ones merged first, so no facet is lost to rounding; Pp: no precision
 /// warnings on stderr). The volume (qh_getarea) only when asked: ~5 % more.
 /// Throws QhullError for flat input.
-QhullAnswer qhull_hull(std::vector<double>& coordinates, bool volume) {
+QhullAnswer qhull_hull(std::vector<double>& coordinates, bool volume, const char* qhull_options = "Qt Pp") {
   orgQhull::Qhull hull;
-  hull.runQhull("", 6, static_cast<int>(coordinates.size() / 6), coordinates.data(), "Qt Pp");
+  hull.runQhull("", 6, static_cast<int>(coordinates.size() / 6), coordinates.data(), qhull_options);
   QhullAnswer a;
   a.inside = true;
   double closest = std::numeric_limits<double>::infinity();
@@ -144,15 +144,20 @@ GraspQuality with_qhull(const std::vector<std::vector<Wrench>>& contact_wrenches
   std::vector<double> coordinates;
   coordinates.reserve(6 * points.size());
   for (const Wrench& p : points) coordinates.insert(coordinates.end(), p.data(), p.data() + 6);
-  try {
-    const QhullAnswer a = qhull_hull(coordinates, options.volume);
-    q.force_closure = a.inside;
-    q.epsilon = a.epsilon;
-    q.volume = a.volume;
-  } catch (const orgQhull::QhullError&) {
-    q = GraspQuality{false, 0.0, 0.0, q.dimension};  // qhull found it flat after all
+  // Where the merging of near-coplanar points leaves qhull with a flat
+  // "hull" of what the rank test found 6-D, once more with the input
+  // joggled (option QJ: a simplicial hull, its figures off by about 1e-10).
+  for (const char* qhull_options : {"Qt Pp", "QJ Pp"}) {
+    try {
+      const QhullAnswer a = qhull_hull(coordinates, options.volume, qhull_options);
+      q.force_closure = a.inside;
+      q.epsilon = a.epsilon;
+      q.volume = a.volume;
+      return q;
+    } catch (const orgQhull::QhullError&) {
+    }
   }
-  return q;
+  return GraspQuality{false, 0.0, 0.0, q.dimension};  // qhull found it flat after all
 }
 
 GraspQuality from_search(const HullResult& r, GraspQuality q) {
@@ -174,6 +179,23 @@ GraspQuality with_support_points(const std::vector<std::vector<Wrench>>& contact
   wrench_space::HullSearchOptions search;
   search.inside_margin = kInsideMargin;
   if (options.space == WrenchSpace::LInf) search.max_facets = kLInfFacetLimit;
+  // Where qhull takes over the whole hull for the volume, force closure and
+  // epsilon still come from the nearest-facet search when it succeeds: it is
+  // exact, and qhull on many near-degenerate wrenches is not (two flat palms
+  // on a box, 14 soft contacts, 224 wrenches: option Qt found them flat,
+  // though the search shows the origin well inside, epsilon 0.0514).
+  auto volume_by_qhull = [&]() {
+    GraspQuality hull = with_qhull(contact_wrenches, all, options, q);
+    if (!options.volume) return hull;
+    wrench_space::HullSearchOptions nearest = search;
+    const HullResult e = wrench_space::nearest_facet(space, nearest);
+    if (e.outcome == HullResult::Outcome::OriginInside || e.outcome == HullResult::Outcome::OriginNotInside) {
+      const GraspQuality s = from_search(e, q);
+      hull.force_closure = s.force_closure;
+      hull.epsilon = s.epsilon;
+    }
+    return hull;
+  };
   HullResult r = options.volume ? wrench_space::whole_hull(space, search) : wrench_space::nearest_facet(space, search);
   if (r.outcome == HullResult::Outcome::Failed) {
     // Rounding met a configuration the bookkeeping could not place: once
@@ -190,10 +212,10 @@ GraspQuality with_support_points(const std::vector<std::vector<Wrench>>& contact
       // Flatter than 1e-9 of its size in some direction although the rank
       // test found 6 dimensions: qhull judges (L1); an L-infinity space that
       // thin has no volume or epsilon worth the name.
-      if (options.space == WrenchSpace::L1) return with_qhull(contact_wrenches, all, options, q);
+      if (options.space == WrenchSpace::L1) return volume_by_qhull();
       return q;
     case HullResult::Outcome::TooLarge:
-      if (options.space == WrenchSpace::L1) return with_qhull(contact_wrenches, all, options, q);  // as before: no limit
+      if (options.space == WrenchSpace::L1) return volume_by_qhull();  // as before: no limit
       {
         char message[320];
         if (options.volume)
@@ -212,7 +234,7 @@ GraspQuality with_support_points(const std::vector<std::vector<Wrench>>& contact
     case HullResult::Outcome::Failed:
       break;
   }
-  return with_qhull(contact_wrenches, all, options, q);
+  return volume_by_qhull();
 }
 
 }  // namespace
