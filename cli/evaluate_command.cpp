@@ -101,7 +101,7 @@ int evaluate(const std::string& file) {
     w.normal.normalize();
     if (holding) {
       const json digit = c.value("digit", json());
-      if (!digit.is_number_integer() || digit.get<int>() < 0 || digit.get<int>() > 5)
+      if (!digit.is_number_integer() || digit.get<long long>() < 0 || digit.get<long long>() > 5)
         throw InputError(SourceLocation{file, 0}, at + ": with a 'mass', each contact needs a 'digit' from 0 (the palm) to 5");
       const json hand = c.value("hand", json("right"));
       if (!hand.is_string() || (hand != "right" && hand != "left"))

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 
 #include "hand_support.h"
 #include "prehend/behaviors/grasp_choice.h"
@@ -222,6 +221,15 @@ bool holds(const GraspRecord& record, const GraspType& type, bool bimanual) {
                                                     : ((thumb || palm) && fingers >= 2);
 }
 
+std::string would_slip(BehaviorContext& ctx, GraspRecord& record, ObjectId object_id, char side, bool bimanual) {
+  const SceneObject& object = ctx.scene.objects[object_id];
+  if (object.fixed || object.support) return {};
+  // A two-handed grasp is judged once the other hand is on it too.
+  if (bimanual && ctx.actor.hand(side == 'l' ? 'r' : 'l').held != object_id) return {};
+  record.holding = check_holding(record.wrench, record.force_limits, holding_load(ctx.world, object_id, object));
+  return record.holding->holds ? std::string() : describe_holding(*record.holding, record.wrench.size(), object.name);
+}
+
 void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object_id, const std::string& part, const GraspType& type) {
   const JointId wrist = ctx.actor.body->joint(std::string(1, hand.side) + "_radiocarpal");
   ctx.world.attach(object_id, ctx.actor.index, wrist, *ctx.actor.state);
@@ -249,20 +257,12 @@ void GraspBehavior::finish(BehaviorContext& ctx) {
                     (palm ? " and the palm" : "") + " on '" + p_.object + "': not enough to hold it");
   }
   if (type_.holds) {  // pressed or pushed on: touching, not holding
-    // Would the contacts hold it up? A two-handed grasp is judged once the
-    // other hand is on it too.
-    const SceneObject& object = ctx.scene.objects[object_];
-    const Hand& other = ctx.actor.hand(p_.side == 'l' ? 'r' : 'l');
-    if (!object.fixed && !object.support && (!p_.bimanual || other.held == object_)) {
-      record.holding = check_holding(record.wrench, record.force_limits, holding_load(ctx.world, object_, object));
-      if (!record.holding->holds) {
-        const std::string why = describe_holding(*record.holding, record.wrench.size(), p_.object);
-        if (ctx.grasps_must_hold) {
-          ctx.actor.grasps.push_back(record);
-          return fail(ctx, OutcomeKind::CannotHold, why);
-        }
-        set_detail((detail().empty() ? "" : detail() + "; ") + why + " (lifted all the same: slip=\"report\")");
+    if (const std::string why = detail::would_slip(ctx, record, object_, p_.side, p_.bimanual); !why.empty()) {
+      if (ctx.grasps_must_hold) {
+        ctx.actor.grasps.push_back(record);
+        return fail(ctx, OutcomeKind::CannotHold, why);
       }
+      set_detail((detail().empty() ? "" : detail() + "; ") + why + " (lifted all the same: slip=\"report\")");
     }
     detail::take_hold(ctx, hand, object_, p_.part, type_);
   }

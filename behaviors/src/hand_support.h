@@ -1,7 +1,4 @@
 #pragma once
-
-#include <map>
-#include <utility>
 // Small helpers the behaviours share (internal).
 
 #include <algorithm>
@@ -130,6 +127,10 @@ inline constexpr double kFacingDown = 0.7;
 /// Whether the hand's palm faces down now.
 bool palm_faces_down(const BehaviorContext& ctx, char side);
 
+/// Why the grasp of `record` would let the object slip (empty when it
+/// holds, or is not checked: a fixed part or a support, the first hand of a
+/// two-handed grasp); the check goes into record.holding (grasp_holding.h).
+std::string would_slip(BehaviorContext& ctx, GraspRecord& record, ObjectId object, char side, bool bimanual);
 /// Attaches the object to the hand and holds the fingers where they are.
 void take_hold(BehaviorContext& ctx, Hand& hand, ObjectId object, const std::string& part, const GraspType& type);
 

@@ -74,12 +74,23 @@ void PostureBehavior::on_update(BehaviorContext& ctx) {
   Hand& hand = ctx.actor.hand(p_.side);
   const GraspType& type = find_grasp_type(p_.type);
   GraspRecord record = detail::grasp_record(ctx, hand, object_, "", type, false);
-  ctx.actor.grasps.push_back(record);
-  if (!detail::holds(record, type, false))
+  if (!detail::holds(record, type, false)) {
+    ctx.actor.grasps.push_back(record);
     return fail(ctx, OutcomeKind::ClosedOnNothing,
                 "the posture touches '" + p_.object + "' with " + std::to_string(record.touching_fingers.size()) +
                     " finger(s): not enough to hold it");
-  if (type.holds) detail::take_hold(ctx, hand, object_, "", type);
+  }
+  if (type.holds) {
+    if (const std::string why = detail::would_slip(ctx, record, object_, p_.side, false); !why.empty()) {
+      if (ctx.grasps_must_hold) {
+        ctx.actor.grasps.push_back(record);
+        return fail(ctx, OutcomeKind::CannotHold, why);
+      }
+      set_detail(why + " (lifted all the same: slip=\"report\")");
+    }
+    detail::take_hold(ctx, hand, object_, "", type);
+  }
+  ctx.actor.grasps.push_back(record);
   succeed(ctx);
 }
 

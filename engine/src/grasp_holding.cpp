@@ -184,13 +184,19 @@ void check_input(const std::vector<WrenchContact>& contacts, const std::vector<F
     if (!finite(c.position) || !finite(c.normal) || c.normal.norm() == 0.0 || !std::isfinite(c.mu) || c.mu < 0.0 ||
         !std::isfinite(c.torsion) || c.torsion < 0.0)
       throw InputError("holding check: a contact has a non-finite or invalid position, normal, friction or torsion");
+  // (GLPK aborts the process on a matrix entry given twice: each contact in one limit at most.)
+  std::vector<bool> limited(contacts.size(), false);
   for (const ForceLimit& l : limits) {
     if (!std::isfinite(l.max_normal_force) || l.max_normal_force < 0.0)
       throw InputError("holding check: a force limit is not a finite, non-negative force");
-    for (int c : l.contacts)
+    for (int c : l.contacts) {
       if (c < 0 || c >= static_cast<int>(contacts.size()))
         throw InputError("holding check: a force limit names contact " + std::to_string(c) + " of " +
                          std::to_string(contacts.size()));
+      if (limited[static_cast<std::size_t>(c)])
+        throw InputError("holding check: contact " + std::to_string(c) + " is in more than one force limit");
+      limited[static_cast<std::size_t>(c)] = true;
+    }
   }
   if (!std::isfinite(load.mass) || load.mass < 0.0 || !finite(load.centre_of_mass) || !finite(load.gravity) ||
       !std::isfinite(load.disturbance) || load.disturbance < 0.0)
@@ -228,8 +234,9 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
   weight.head<3>() = check.weight * up;
   // The weight first: where it cannot be held, its grip LP is infeasible.
   check.grip_force = lp.least_normal_force(weight);
-  check.holds = std::isfinite(check.grip_force);
-  if (!check.holds) check.grip_force = 0.0;
+  check.weight_held = std::isfinite(check.grip_force);
+  check.holds = check.weight_held;
+  if (!check.weight_held) check.grip_force = 0.0;
   for (const Eigen::Vector3d& u : holding_directions()) {
     if (!check.holds || load.disturbance == 0.0) break;
     // A push of the disturbance's size along u on the object: the contacts give weight - push.
@@ -241,6 +248,9 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
     }
   }
   check.capacity = lp.largest_lift();
+  // (Held, the weight is within the capacity: a lift LP that ended short of
+  // it by the solver's tolerance does not say otherwise.)
+  if (check.weight_held) check.capacity = std::max(check.capacity, check.weight);
   check.extra_load = check.capacity - check.weight;
   check.margin = check.extra_load / check.weight;
   return check;
@@ -248,7 +258,7 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
 
 std::string describe_holding(const HoldingCheck& check, std::size_t contacts, const std::string& object) {
   const std::string on = std::to_string(contacts) + (contacts == 1 ? " contact" : " contacts") + " on '" + object + "'";
-  if (check.capacity < check.weight)
+  if (!check.weight_held)
     return "would slip: the " + on + " can hold at most " + format_text("%.3g", check.capacity) + " N of the " +
            format_text("%.3g", check.weight) + " N it weighs";
   if (!check.holds)

@@ -79,6 +79,7 @@ std::string report_json(const Plan& plan, const RunResult& r) {
       // Infinite figures (contacts in no force limit) are null in JSON.
       auto newtons = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
       j["holding"] = {{"holds", h.holds},
+                      {"weight_held", h.weight_held},
                       {"mass", g.mass},
                       {"centre_of_mass", vec(g.centre_of_mass)},
                       {"weight_N", h.weight},

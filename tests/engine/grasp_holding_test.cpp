@@ -124,7 +124,9 @@ TEST(GraspHolding, FrictionlessPadsHoldNothingAndAPalmBeneathOnlyTheWeight) {
   const std::vector<WrenchContact> beneath{{Vector3d(0, -0.05, 0), Vector3d(0, 1, 0), 0.0, 8, 0.0}};
   const HoldingCheck tray = check_holding(beneath, {{{0}, 50.0}}, load_of(1.0));
   EXPECT_NEAR(tray.capacity, 50.0, 1e-6);
+  EXPECT_TRUE(tray.weight_held);
   EXPECT_FALSE(tray.holds);  // the weight, yes; a sideways push, no
+  EXPECT_EQ(describe_holding(tray, 1, "tray").rfind("would slip when pushed: the 1 contact on 'tray' hold its 9.81 N", 0), 0u);
   EXPECT_NEAR(tray.weakest.y(), 0.0, 1e-12);
   EXPECT_TRUE(check_holding(beneath, {{{0}, 50.0}}, load_of(1.0, 0.0)).holds);
 }
@@ -159,6 +161,7 @@ TEST(GraspHolding, BadInputIsAnInputError) {
   const PalmsGrasp g = box_between_palms(0.5, 1.0);
   EXPECT_THROW(check_holding(g.contacts, {{{9}, 1.0}}, load_of(1.0)), InputError);
   EXPECT_THROW(check_holding(g.contacts, {{{0}, -1.0}}, load_of(1.0)), InputError);
+  EXPECT_THROW(check_holding(g.contacts, {{{0, 1}, 1.0}, {{1}, 1.0}}, load_of(1.0)), InputError);  // contact 1 twice
   EXPECT_THROW(check_holding(g.contacts, {}, load_of(nan)), InputError);
   EXPECT_FALSE(check_holding({}, {}, load_of(1.0)).holds);
   EXPECT_THROW(grip_strength(0.0), InputError);  // an unresolved hand size is not a weak hand

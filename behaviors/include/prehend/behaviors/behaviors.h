@@ -75,8 +75,10 @@ class GraspBehavior : public Behavior {
   GraspType type_;
   ObjectId object_ = -1;
   std::vector<std::pair<int, ProgramId>> fingers_;  // finger number, program
-  // A wrap whose fingers stopped with the palm off the part draws the palm
-  // onto it (the part pulled into the hand), then closes the fingers again.
+  // A palm grasp from the side opens the thumb, draws the palm onto the
+  // part, then closes the fingers (palm_first_); from above, the fingers
+  // close first, and if the palm is still off the part the thumb opens, the
+  // palm comes on and they close again, once (reclosed_).
   enum class Phase { ThumbOpen, PalmIn, Closing } phase_ = Phase::Closing;
   ProgramId palm_in_ = -1, thumb_open_ = -1;
   bool palm_first_ = false, reclosed_ = false;

@@ -75,6 +75,7 @@ struct HoldingCheck {
   /// The weight is held, and so is a push of `required_margin` times the
   /// weight in each of holding_directions().
   bool holds = false;
+  bool weight_held = false;  ///< the weight alone is held (the push aside)
   double weight = 0.0;    ///< N
   double capacity = 0.0;  ///< N: the largest weight the contacts could hold up (infinity: no bound)
   /// N: capacity - weight, how much more it could carry; negative when it
@@ -91,14 +92,15 @@ struct HoldingCheck {
 /// The pushes tried: up, down and the four ways sideways (the world's axes).
 /// The set of loads a grasp holds is convex, so holding these pushes holds
 /// every push in their hull, which contains a ball of 1/sqrt(3) of their size
-/// (with the 8 diagonals too, 0.81: measured 0.2 ms more for 8 contacts,
-/// and no grasp of the scenario suite decided otherwise).
+/// (with the 8 diagonals too, 0.81: 0.78 instead of 0.44 ms for 16 contacts,
+/// and the scenario suite's outcomes were the same).
 const std::vector<Eigen::Vector3d>& holding_directions();
 
 /// Whether the contacts hold the load with forces within the limits (a
 /// contact in no limit is unbounded). Hard and soft contacts as in
 /// contact_wrenches(); a contact with mu 0 pushes along its normal only.
-/// No contacts or no mass: not held, zeros.
+/// No contacts or no mass: not held, capacity and grip 0. A contact listed
+/// twice in the limits, or bad numbers, are an InputError.
 HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
                            const HoldingLoad& load);
 
