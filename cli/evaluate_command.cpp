@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_support.h"
 #include "commands.h"
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/error.h"
@@ -140,10 +141,7 @@ int evaluate(const std::string& file) {
   if (options.volume) out["volume"] = q.volume;
   if (holding) {
     const HoldingCheck h = check_holding(contacts, limits, load);
-    auto newtons = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-    out["holding"] = {{"holds", h.holds},         {"weight_N", h.weight},           {"capacity_N", newtons(h.capacity)},
-                      {"extra_load_N", newtons(h.extra_load)}, {"margin", newtons(h.margin)}, {"push_tried", h.required_margin},
-                      {"grip_force_N", h.grip_force}};
+    out["holding"] = holding_json(h);
     out["holding_summary"] = describe_holding(h, contacts.size(), "the object");
   }
   std::cout << out.dump() << "\n";

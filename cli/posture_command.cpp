@@ -119,10 +119,7 @@ Action add_posture_command(CLI::App& app) {
                       {"depth_m", rounded(s.depth)}});
       j["contacts"] = cs;
       j["quality"] = {{"force_closure", q.force_closure}, {"epsilon", q.epsilon}, {"volume", q.volume}};
-      auto newtons = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-      j["holding"] = {{"holds", holding.holds},         {"weight_N", holding.weight},
-                      {"capacity_N", newtons(holding.capacity)}, {"extra_load_N", newtons(holding.extra_load)},
-                      {"margin", newtons(holding.margin)},       {"grip_force_N", holding.grip_force}};
+      j["holding"] = holding_json(holding);
       const std::filesystem::path dir(o->out);
       std::filesystem::create_directories(dir);
       write_file_atomically((dir / "posture.json").string(), j.dump(2) + "\n");

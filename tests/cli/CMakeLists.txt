@@ -70,7 +70,7 @@ prehend_cli_test(evaluate_antipodal 0 "\"force_closure\":false,\"epsilon\":0.0" 
 prehend_cli_test(evaluate_soft_pinch 0 "\"force_closure\":true" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/pinch_soft.json)
 # Two flat palms (410 N each, mu 0.5) hold at most 2 mu F = 410 N; two
 # fingertips pinching 20 kg hold 66 N of its 196 N, though force-closed.
-prehend_cli_test(evaluate_palms_box 0 "\"holds\":true,\"weight_N\":49.05[0-9]*,\"capacity_N\":410.0," evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/palms_box.json)
+prehend_cli_test(evaluate_palms_box 0 "\"holds\":true,\"weight_held\":true,\"weight_N\":49.05[0-9]*,\"capacity_N\":410.0," evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/palms_box.json)
 prehend_cli_test(evaluate_heavy_pinch 0 "\"force_closure\":true.*would slip: the 2 contacts on 'the object' can hold at most 66 N of the 196 N it weighs" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/pinch_heavy.json)
 # Two flat palms on a box as soft pads (from the scenario position_step_box_both_hands):
 # qhull's whole hull (option Qt) finds them flat; joggled, and with the search's epsilon, they are force closure.
