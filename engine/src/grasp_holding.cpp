@@ -256,6 +256,8 @@ HoldingCheck check_holding(const std::vector<WrenchContact>& contacts, const std
   return check;
 }
 
+void release_holding_solver() { glp_free_env(); }
+
 std::string describe_holding(const HoldingCheck& check, std::size_t contacts, const std::string& object) {
   const std::string on = std::to_string(contacts) + (contacts == 1 ? " contact" : " contacts") + " on '" + object + "'";
   if (!check.weight_held)

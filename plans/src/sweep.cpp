@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "prehend/engine/error.h"
+#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/recording.h"
 #include "prehend/plans/plan.h"
 #include "prehend/engine/anthropometry.h"
@@ -131,6 +132,7 @@ std::vector<SweepCell> run_sweep(const SweepOptions& o) {
         errors[i] = e.what();
       }
     }
+    release_holding_solver();  // this thread's, before it ends
   };
   std::vector<std::thread> threads;
   for (int t = 1; t < std::min<int>(o.jobs, static_cast<int>(cells.size())); ++t) threads.emplace_back(work);

@@ -112,6 +112,11 @@ HoldingLoad holding_load(const CollisionWorld& world, ObjectId id, const SceneOb
 bool holds_weight(const std::vector<WrenchContact>& contacts, const std::vector<ForceLimit>& limits,
                   const HoldingLoad& load);
 
+/// Frees the solver's memory of the calling thread (GLPK keeps an
+/// environment per thread): a worker thread that ran holding checks calls
+/// it before it ends. Later checks on the thread start a new one.
+void release_holding_solver();
+
 /// "holds its 1.96 N with a grip of 3.6 N, and could hold 440 N more" or
 /// "would slip: the 2 contacts on 'weight' can hold at most 31 N of the
 /// 196 N it weighs".
