@@ -29,6 +29,36 @@ Eigen::Vector3d vec3(const json& j, const std::string& what, const std::string& 
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
+// Fields of the contacts file: absent, the fallback; of the wrong type or
+// out of range, an InputError naming the field (never a JSON type error).
+double number_field(const json& object, const char* key, double fallback, const std::string& where,
+                    const std::string& file) {
+  if (!object.contains(key)) return fallback;
+  const json& v = object[key];
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw InputError(SourceLocation{file, 0}, where + key + " must be a number");
+  return v.get<double>();
+}
+
+/// A friction pyramid of more sides than this is a cone to 0.1 %.
+constexpr long long kMostEdges = 64;
+
+int edges_field(const json& object, int fallback, const std::string& where, const std::string& file) {
+  if (!object.contains("edges")) return fallback;
+  const json& v = object["edges"];
+  if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kMostEdges)
+    throw InputError(SourceLocation{file, 0}, where + "edges must be a whole number from 1 to " + std::to_string(kMostEdges));
+  return static_cast<int>(v.get<long long>());
+}
+
+std::string text_field(const json& object, const char* key, const std::string& fallback, const std::string& where,
+                       const std::string& file) {
+  if (!object.contains(key)) return fallback;
+  const json& v = object[key];
+  if (!v.is_string()) throw InputError(SourceLocation{file, 0}, where + key + " must be a string");
+  return v.get<std::string>();
+}
+
 int evaluate(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError(SourceLocation{file, 0}, "cannot open the contacts file");
@@ -40,10 +70,10 @@ int evaluate(const std::string& file) {
   }
   if (!doc.is_object()) throw InputError(SourceLocation{file, 0}, "expected a JSON object");
   const Eigen::Vector3d com = doc.contains("com") ? vec3(doc["com"], "'com'", file) : Eigen::Vector3d::Zero();
-  const double mu = doc.value("mu", 1.0);
-  const int edges = doc.value("edges", 8);
+  const double mu = number_field(doc, "mu", 1.0, "", file);
+  const int edges = edges_field(doc, 8, "", file);
   GraspQualityOptions options;
-  const std::string gws = doc.value("gws", "L1");
+  const std::string gws = text_field(doc, "gws", "L1", "", file);
   if (gws == "Linf") {
     options.space = WrenchSpace::LInf;
   } else if (gws != "L1") {
@@ -85,7 +115,7 @@ int evaluate(const std::string& file) {
     if (!c.is_object() || !c.contains("position") || !c.contains("normal"))
       throw InputError(SourceLocation{file, 0}, at + " needs 'position' and 'normal'");
     WrenchContact w{vec3(c["position"], at + ".position", file), vec3(c["normal"], at + ".normal", file),
-                    c.value("mu", mu), c.value("edges", edges)};
+                    number_field(c, "mu", mu, at + ".", file), edges_field(c, edges, at + ".", file)};
     if (!(w.normal.norm() > 1e-12)) throw InputError(SourceLocation{file, 0}, at + ".normal is zero");
     if (w.mu < 0 || w.edges < 1) throw InputError(SourceLocation{file, 0}, at + ": mu must be >= 0 and edges >= 1");
     // "model": "hard" (a point with friction, the default) or "soft" (a pad
@@ -117,12 +147,15 @@ int evaluate(const std::string& file) {
   double scale = 1.0;
   if (doc.contains("torque_scale")) {
     const json& t = doc["torque_scale"];
-    const std::string mode = t.value("mode", "value");
+    if (!t.is_object()) throw InputError(SourceLocation{file, 0}, "torque_scale must be an object with a 'mode'");
+    const std::string mode = text_field(t, "mode", "value", "torque_scale.", file);
     if (mode == "value") {
-      scale = t.value("value", 1.0);
+      scale = number_field(t, "value", 1.0, "torque_scale.", file);
     } else if (mode == "vertices") {
       scale = 0.0;
-      for (const json& v : t.value("vertices", json::array())) scale = std::max(scale, (vec3(v, "a vertex", file) - com).norm());
+      const json vertices = t.contains("vertices") ? t["vertices"] : json::array();
+      if (!vertices.is_array()) throw InputError(SourceLocation{file, 0}, "torque_scale.vertices must be an array");
+      for (const json& v : vertices) scale = std::max(scale, (vec3(v, "a vertex", file) - com).norm());
     } else if (mode == "max_contact_distance") {
       scale = 0.0;
       for (const WrenchContact& c : contacts) scale = std::max(scale, (c.position - com).norm());

@@ -75,6 +75,8 @@ prehend_cli_test(evaluate_heavy_pinch 0 "\"force_closure\":true.*would slip: the
 # Two flat palms on a box as soft pads (from the scenario position_step_box_both_hands):
 # qhull's whole hull (option Qt) finds them flat; joggled, and with the search's epsilon, they are force closure.
 prehend_cli_test(evaluate_two_palms_soft 0 "\"force_closure\":true,\"epsilon\":0.05143[0-9]*,\"volume\":0.0297" evaluate ${PROJECT_SOURCE_DIR}/examples/contacts/two_palms_box_soft.json)
+# A field of the wrong type is bad input (exit 2, named), not an internal error.
+prehend_cli_test(evaluate_mu_text 2 "contacts_mu_text.json: mu must be a number" evaluate ${CMAKE_CURRENT_SOURCE_DIR}/data/contacts_mu_text.json)
 prehend_cli_test(evaluate_missing 2 "error: .*nope.json: cannot open the contacts file" evaluate nope.json)
 
 # Outputs of the take-the-glass run (cli.run_take_glass writes them): the
