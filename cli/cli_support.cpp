@@ -46,16 +46,4 @@ Eigen::Vector3d parse_triple(const std::string& text, bool angles, const char* w
 double degrees(double radians) { return std::round(radians * 180.0 / std::numbers::pi * 1e6) / 1e6; }
 double rounded(double metres) { return std::round(metres * 1e9) / 1e9; }
 
-nlohmann::ordered_json holding_json(const HoldingCheck& h) {
-  auto newtons = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-  return {{"holds", h.holds},
-          {"weight_held", h.weight_held},
-          {"weight_N", h.weight},
-          {"capacity_N", newtons(h.capacity)},
-          {"extra_load_N", newtons(h.extra_load)},
-          {"margin", newtons(h.margin)},
-          {"push_tried", h.required_margin},
-          {"grip_force_N", h.grip_force}};
-}
-
 }  // namespace prehend::cli

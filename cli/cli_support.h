@@ -3,11 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <string>
 
-#include "prehend/engine/grasp_holding.h"
 #include "prehend/engine/measurements.h"
 
 namespace prehend::cli {
@@ -28,10 +26,5 @@ Eigen::Vector3d parse_triple(const std::string& text, bool angles, const char* w
 double degrees(double radians);
 /// Metres rounded to 1e-9 (nanometres): prints 0.1 rather than 0.10000000000000001.
 double rounded(double metres);
-
-/// A holding check as report.json gives it (holds, weight_held, weight_N,
-/// capacity_N, extra_load_N, margin, push_tried, grip_force_N; an infinite
-/// figure, of contacts in no force limit, as null).
-nlohmann::ordered_json holding_json(const HoldingCheck& check);
 
 }  // namespace prehend::cli

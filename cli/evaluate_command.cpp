@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "cli_support.h"
+#include "prehend/plans/run.h"
 #include "commands.h"
 #include "prehend/engine/anthropometry.h"
 #include "prehend/engine/error.h"

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli_support.h"
+#include "prehend/plans/run.h"
 #include "commands.h"
 #include "outputs.h"
 #include "prehend/behaviors/grasp_types.h"

@@ -13,4 +13,4 @@ add_library(prehend_plans
 )
 add_library(prehend::plans ALIAS prehend_plans)
 target_include_directories(prehend_plans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prehend_plans PUBLIC prehend::behaviors PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+target_link_libraries(prehend_plans PUBLIC prehend::behaviors nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)

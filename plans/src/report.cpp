@@ -75,19 +75,9 @@ std::string report_json(const Plan& plan, const RunResult& r) {
                           {"model", c.torsion > 0.0 ? "soft" : "hard"},
                           {"torsion", c.torsion}});
     if (g.holding) {
-      const HoldingCheck& h = *g.holding;
-      // Infinite figures (contacts in no force limit) are null in JSON.
-      auto newtons = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
-      j["holding"] = {{"holds", h.holds},
-                      {"weight_held", h.weight_held},
-                      {"mass", g.mass},
-                      {"centre_of_mass", vec(g.centre_of_mass)},
-                      {"weight_N", h.weight},
-                      {"capacity_N", newtons(h.capacity)},
-                      {"extra_load_N", newtons(h.extra_load)},
-                      {"margin", newtons(h.margin)},
-                      {"push_tried", h.required_margin},
-                      {"grip_force_N", h.grip_force}};
+      j["holding"] = holding_json(*g.holding);
+      j["holding"]["mass"] = g.mass;
+      j["holding"]["centre_of_mass"] = vec(g.centre_of_mass);
     } else {
       j["holding"] = nullptr;
     }
@@ -100,6 +90,18 @@ std::string report_json(const Plan& plan, const RunResult& r) {
   out["max_penetration"] = r.recording.max_penetration();
   out["joint_limit_violations"] = r.recording.limit_violations(r.body);
   return out.dump(2) + "\n";
+}
+
+nlohmann::ordered_json holding_json(const HoldingCheck& h) {
+  auto newtons = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
+  return {{"holds", h.holds},
+          {"weight_held", h.weight_held},
+          {"weight_N", h.weight},
+          {"capacity_N", newtons(h.capacity)},
+          {"extra_load_N", newtons(h.extra_load)},
+          {"margin", newtons(h.margin)},
+          {"push_tried", h.required_margin},
+          {"grip_force_N", h.grip_force}};
 }
 
 std::string report_summary(const Plan& plan, const RunResult& r) {

@@ -3,6 +3,8 @@
 // place, run_plan(). A fixed step; nothing reads the wall clock except the
 // optional phase profile.
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,5 +67,10 @@ RunResult run_plan(const Plan& plan, const RunOptions& options = {});
 /// report.json (stable key order) and the human-readable summary.
 std::string report_json(const Plan& plan, const RunResult& result);
 std::string report_summary(const Plan& plan, const RunResult& result);
+
+/// A holding check as report.json and the commands give it (holds,
+/// weight_held, weight_N, capacity_N, extra_load_N, margin, push_tried,
+/// grip_force_N; an infinite figure, of contacts in no force limit, as null).
+nlohmann::ordered_json holding_json(const HoldingCheck& check);
 
 }  // namespace prehend
